@@ -3,6 +3,7 @@
 import csv
 import pathlib
 import platform
+import re
 import shutil
 import subprocess
 import sys
@@ -87,6 +88,12 @@ def scores(dissimilarity, classes):
     return [round(100 * v / n, 1) for v in (nn, ft, st)]
 
 
+def area_weight():
+    """fps_area's weight per row, as the library built for this run has it."""
+    source = (pathlib.Path(__file__).resolve().parent.parent / "src" / "retrieval_methods.cpp").read_text()
+    return float(re.search(r"kAreaWeightPerRow = ([0-9.]+);", source).group(1))
+
+
 def area_weight_section(results, protocol):
     """Scores of fps + w × N × (area's dissimilarity) for several w, from the run's matrices."""
     folder = results / protocol
@@ -104,7 +111,7 @@ def area_weight_section(results, protocol):
     if any(abs(a - float(reported[k])) > 0.11 for a, k in zip(plain, ("NN", "FT", "ST"))):
         sys.exit(f"write_results_md.py: {protocol}: recomputed fps scores {plain} differ from metrics.csv")
     out = [f"Weight of the size term on {protocol} (fps + w × N × |ln (√A₁ / √A₂)|, N = {reference_points}; "
-           "w = 0 is Our method FPS, fps_area uses w = 1):", "", "| w | NN | FT | ST |", "|---|---|---|---|"]
+           f"w = 0 is Our method FPS, fps_area uses w = {area_weight():g}):", "", "| w | NN | FT | ST |", "|---|---|---|---|"]
     for w in (0, 0.25, 0.5, 1, 2, 4, 8, 16, 32):
         combined = [[fps[i][j] + w * reference_points * size[i][j] for j in range(len(names))]
                     for i in range(len(names))]
@@ -133,8 +140,9 @@ def main():
            "alone* ranks by |ln (√A₁ / √A₂)| with nothing else), and most of our method's errors are between "
            "classes of different sizes: david, michael and victoria are people of different heights. *Our "
            "method FPS + area* (`-methods fps_area`) adds N × |ln (√A₁ / √A₂)| to the signatures' "
-           "dissimilarity, A estimated from the surfels (`estimateSurfaceArea`); the weight 1 per histogram "
-           "row (kAreaWeightPerRow) was chosen on these same collections (the tables *Weight of the size term* below), so the row "
+           "dissimilarity, A being a mesh's own area (the sum over its triangles, `SurfelSampling::getSurfaceArea`) "
+           "and a cloud's estimate from its points (`estimateSurfaceArea`); every TOSCA shape is a mesh. The "
+           f"weight {area_weight():g} per histogram row (kAreaWeightPerRow) was chosen on these same collections (the tables *Weight of the size term* below), so the row "
            "is a tuned result, not a held-out one. It suits collections measured in one unit of length; where "
            "shapes come at arbitrary scales (the embedded synthetic collection scales each member by 0.5–2) "
            "the scale-invariant *Our method FPS* is the one to use.", ""]

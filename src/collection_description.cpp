@@ -53,7 +53,8 @@ describeCollection (const std::vector<CollectionEntry> &entries,
   for (std::ptrdiff_t s = 0; s < static_cast<std::ptrdiff_t> (entries.size ()); ++s)
   {
     const CollectionEntry &entry = entries[static_cast<std::size_t> (s)];
-    pcl::PointCloud<pcl::PointNormal>::Ptr surface;
+    // Loaded when the first method needs it, then shared by the others.
+    ShapeSurface surface;
     std::string shape_error;
     std::size_t computed = 0, cached = 0;
     bool complete = true;
@@ -81,11 +82,13 @@ describeCollection (const std::vector<CollectionEntry> &entries,
       }
       pcl::console::TicToc timer;
       timer.tic ();
-      if (!surface)
+      if (!surface.points)
       {
-        surface.reset (new pcl::PointCloud<pcl::PointNormal>);
-        if (!loadSurface (entry.path, per_shape.surface, *surface, shape_error))
+        pcl::PointCloud<pcl::PointNormal>::Ptr points (new pcl::PointCloud<pcl::PointNormal>);
+        SurfaceLoadingReport loading;
+        if (!loadSurface (entry.path, per_shape.surface, *points, shape_error, &loading))
           break;
+        surface = {points, loading.mesh_area};
       }
       if (!methods[m]->describe (surface, descriptor, shape_error))
       {

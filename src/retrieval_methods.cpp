@@ -37,16 +37,24 @@ constexpr int kAreaNeighbour = 8;
 // with the highest first tier on both TOSCA-76 and TOSCA-24.
 constexpr double kAreaWeightPerRow = 1.0;
 
-// A surface's size as an isometry invariant, for the methods that compare sizes.
+// A surface's size as an isometry invariant, for the methods that compare sizes: a mesh's own
+// area, else the estimate from the points.
 bool
-describeArea (const pcl::PointCloud<pcl::PointNormal> &surface, double &area, std::string &error)
+describeArea (const ShapeSurface &surface, double &area, std::string &error)
 {
-  area = estimateSurfaceArea (surface, kAreaNeighbour);
+  area = surface.mesh_area > 0.0 ? surface.mesh_area : estimateSurfaceArea (*surface.points, kAreaNeighbour);
   if (area > 0.0 && std::isfinite (area))
     return true;
   error = "its surface area is zero or cannot be estimated (fewer than " + std::to_string (kAreaNeighbour + 1) +
           " distinct points)";
   return false;
+}
+
+// Where describeArea takes the area from, for the descriptor cache's key.
+std::string
+describeAreaSource ()
+{
+  return "area=mesh,else_estimate_k=" + std::to_string (kAreaNeighbour);
 }
 
 // |ln (√A₁ / √A₂)|: how many e-folds of length two surfaces differ by.
@@ -91,19 +99,18 @@ public:
     std::string parameters = name_ + " " + describeSignatureParameters (parameters_);
     // The weight only enters the dissimilarity, so descriptors are shared across weights.
     if (area_weight_ > 0.0)
-      parameters += " area_k=" + std::to_string (kAreaNeighbour);
+      parameters += " " + describeAreaSource ();
     return parameters;
   }
 
   bool
-  describe (const pcl::PointCloud<pcl::PointNormal>::ConstPtr &surface, SignatureMatrix &descriptor,
-            std::string &error) const override
+  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
   {
     SignatureResult result;
-    if (!computeSignature (surface, parameters_, result, error))
+    if (!computeSignature (surface.points, parameters_, result, error))
       return false;
     double area = 0.0;
-    if (area_weight_ > 0.0 && !describeArea (*surface, area, error))
+    if (area_weight_ > 0.0 && !describeArea (surface, area, error))
       return false;
     const Eigen::Index rows = result.signature.rows ();
     descriptor = std::move (result.signature);
@@ -195,15 +202,14 @@ public:
            " seed=" + std::to_string (seed_);
   }
   bool
-  describe (const pcl::PointCloud<pcl::PointNormal>::ConstPtr &surface, SignatureMatrix &descriptor,
-            std::string &error) const override
+  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
   {
-    if (surface->empty ())
+    if (surface.points->empty ())
     {
       error = "the surface is empty";
       return false;
     }
-    descriptor = computeD2Histogram (*surface, kD2Points, kGlobalHistogramBins, seed_);
+    descriptor = computeD2Histogram (*surface.points, kD2Points, kGlobalHistogramBins, seed_);
     return true;
   }
 
@@ -229,11 +235,10 @@ public:
     return name_ + " " + describeSignatureParameters (parameters_) + " distribution_bins=" + std::to_string (kGlobalHistogramBins);
   }
   bool
-  describe (const pcl::PointCloud<pcl::PointNormal>::ConstPtr &surface, SignatureMatrix &descriptor,
-            std::string &error) const override
+  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
   {
     SignatureResult result;
-    if (!computeSignature (surface, parameters_, result, error))
+    if (!computeSignature (surface.points, parameters_, result, error))
       return false;
     descriptor = from_gdm_ (result.gdm, kGlobalHistogramBins);
     return true;
@@ -254,11 +259,10 @@ public:
   std::string getTitle () const override { return "PCL ESF"; }
   std::string describeParameters () const override { return "esf pcl-1.13 default"; }
   bool
-  describe (const pcl::PointCloud<pcl::PointNormal>::ConstPtr &surface, SignatureMatrix &descriptor,
-            std::string &error) const override
+  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
   {
     pcl::PointCloud<pcl::PointXYZ>::Ptr points (new pcl::PointCloud<pcl::PointXYZ>);
-    pcl::copyPointCloud (*surface, *points);
+    pcl::copyPointCloud (*surface.points, *points);
     // PCL 1.13's ESF seeds rand () from the clock, so its descriptor differs from run to run;
     // the cache keeps a run's descriptors fixed.
     pcl::ESFEstimation<pcl::PointXYZ, pcl::ESFSignature640> estimation;
@@ -295,11 +299,10 @@ public:
     return "memoli05 " + describeSignatureParameters (parameters_) + " normalisation=diameter";
   }
   bool
-  describe (const pcl::PointCloud<pcl::PointNormal>::ConstPtr &surface, SignatureMatrix &descriptor,
-            std::string &error) const override
+  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
   {
     SignatureResult result;
-    if (!computeSignature (surface, parameters_, result, error))
+    if (!computeSignature (surface.points, parameters_, result, error))
       return false;
     const float diameter = result.gdm.maxCoeff ();
     if (!(diameter > 0.f))
@@ -329,10 +332,9 @@ public:
            " splat_neighbours=" + std::to_string (parameters_.splat_neighbours) + " pose=pca-centroid-box";
   }
   bool
-  describe (const pcl::PointCloud<pcl::PointNormal>::ConstPtr &surface, SignatureMatrix &descriptor,
-            std::string &error) const override
+  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
   {
-    return computeDepthImageDescriptor (*surface, parameters_, descriptor, error);
+    return computeDepthImageDescriptor (*surface.points, parameters_, descriptor, error);
   }
 
 private:
@@ -350,13 +352,12 @@ public:
   {}
   std::string getName () const override { return "area"; }
   std::string getTitle () const override { return "Surface area alone"; }
-  std::string describeParameters () const override { return "area k=" + std::to_string (kAreaNeighbour); }
+  std::string describeParameters () const override { return "area " + describeAreaSource (); }
   bool
-  describe (const pcl::PointCloud<pcl::PointNormal>::ConstPtr &surface, SignatureMatrix &descriptor,
-            std::string &error) const override
+  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
   {
     double area = 0.0;
-    if (!describeArea (*surface, area, error))
+    if (!describeArea (surface, area, error))
       return false;
     descriptor = SignatureMatrix::Constant (1, 1, static_cast<float> (area));
     return true;

@@ -147,6 +147,7 @@ sampleMesh (const std::string &path, const SurfaceLoadingOptions &options,
     return false;
   }
   report.sampling_seconds = secondsSince (start);
+  report.mesh_area = sampling.getSurfaceArea ();
   return true;
 }
 

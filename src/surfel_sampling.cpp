@@ -32,6 +32,7 @@ bool
 SurfelSampling::compute (pcl::PointCloud<pcl::PointNormal> &output)
 {
   output.clear ();
+  surface_area_ = 0;
   if (!mesh_)
   {
     PCL_ERROR ("[pcl::isomatch::%s::compute] No input mesh; call setInputMesh first!\n",
@@ -146,6 +147,7 @@ SurfelSampling::compute (pcl::PointCloud<pcl::PointNormal> &output)
   output.width = static_cast<std::uint32_t> (samples_);
   output.height = 1;
   output.is_dense = true;
+  surface_area_ = total_area;
   return true;
 }
 } // namespace isomatch

@@ -248,7 +248,7 @@ TEST (DepthImageDescriptor, DepthMethodIsRegisteredAndSavesPictures)
   ASSERT_NE (method, nullptr) << error;
   EXPECT_EQ (method->getTitle (), "Depth-images");
   pcl::isomatch::SignatureMatrix descriptor;
-  ASSERT_TRUE (method->describe (sampled_surfaces::sampleSphere (5000, 2), descriptor, error)) << error;
+  ASSERT_TRUE (method->describe ({sampled_surfaces::sampleSphere (5000, 2)}, descriptor, error)) << error;
   EXPECT_EQ (descriptor.rows (), 6);
 
   pcl::isomatch::DepthImages images;

@@ -248,7 +248,7 @@ TEST (GromovHausdorff, Memoli05DescribesAShapeByItsDiameterNormalisedGDM)
   const auto method = pcl::isomatch::makeRetrievalMethod ("memoli05", {}, error);
   ASSERT_NE (method, nullptr) << error;
   pcl::isomatch::SignatureMatrix descriptor;
-  ASSERT_TRUE (method->describe (sampled_surfaces::sampleSphere (4000, 3), descriptor, error)) << error;
+  ASSERT_TRUE (method->describe ({sampled_surfaces::sampleSphere (4000, 3)}, descriptor, error)) << error;
   ASSERT_EQ (descriptor.rows (), descriptor.cols ());
   EXPECT_GE (descriptor.rows (), 2);
   EXPECT_FLOAT_EQ (descriptor.maxCoeff (), 1.f);

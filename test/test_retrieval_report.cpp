@@ -137,10 +137,10 @@ TEST (RetrievalMethods, AreaMethodsAddTheLogSizeRatio)
   EXPECT_NE (fps->describeParameters (), fps_area->describeParameters ());
 
   std::vector<pcl::isomatch::SignatureMatrix> plain (2), with_area (2), areas (2);
-  ASSERT_TRUE (fps->describe (sphere, plain[0], error) && fps->describe (twice, plain[1], error)) << error;
-  ASSERT_TRUE (fps_area->describe (sphere, with_area[0], error) && fps_area->describe (twice, with_area[1], error))
+  ASSERT_TRUE (fps->describe ({sphere}, plain[0], error) && fps->describe ({twice}, plain[1], error)) << error;
+  ASSERT_TRUE (fps_area->describe ({sphere}, with_area[0], error) && fps_area->describe ({twice}, with_area[1], error))
       << error;
-  ASSERT_TRUE (area->describe (sphere, areas[0], error) && area->describe (twice, areas[1], error)) << error;
+  ASSERT_TRUE (area->describe ({sphere}, areas[0], error) && area->describe ({twice}, areas[1], error)) << error;
   ASSERT_EQ (with_area[0].rows (), 17);
   EXPECT_TRUE (with_area[0].topRows (16) == plain[0]);
   EXPECT_FLOAT_EQ (with_area[1] (16, 0), 4.f * with_area[0] (16, 0));
@@ -156,4 +156,24 @@ TEST (RetrievalMethods, AreaMethodsAddTheLogSizeRatio)
   // Descriptors without their area row (an old cache) are refused with one line.
   EXPECT_FALSE (fps_area->dissimilarityMatrix (std::vector<pcl::isomatch::SignatureMatrix> (2, pcl::isomatch::SignatureMatrix::Zero (16, 48)), 1, d_area, error));
   EXPECT_NE (error.find ("area row"), std::string::npos) << error;
+}
+
+// Points sampled from a mesh come with the mesh's own area, which replaces the estimate: a unit
+// sphere's points said to come from a mesh of area 10 are described by 10, not by about 4π.
+TEST (RetrievalMethods, AreaMethodsTakeAMeshsOwnArea)
+{
+  pcl::isomatch::SignatureOptions options;
+  options.signature.reference_points = 16;
+  const auto sphere = sampled_surfaces::sampleSphere (3000, 10);
+  std::string error;
+  const auto fps_area = pcl::isomatch::makeRetrievalMethod ("fps_area", options, error);
+  const auto area = pcl::isomatch::makeRetrievalMethod ("area", options, error);
+  ASSERT_TRUE (fps_area && area) << error;
+  pcl::isomatch::SignatureMatrix estimated, from_mesh, with_area;
+  ASSERT_TRUE (area->describe ({sphere}, estimated, error)) << error;
+  ASSERT_TRUE (area->describe ({sphere, 10.0}, from_mesh, error)) << error;
+  ASSERT_TRUE (fps_area->describe ({sphere, 10.0}, with_area, error)) << error;
+  EXPECT_NEAR (estimated (0, 0), 4.0 * M_PI, 0.1 * 4.0 * M_PI);
+  EXPECT_EQ (from_mesh (0, 0), 10.f);
+  EXPECT_EQ (with_area (with_area.rows () - 1, 0), 10.f);
 }

@@ -89,6 +89,7 @@ TEST_F (SurfaceLoading, OffMeshIsSampled)
   EXPECT_TRUE (report.from_mesh);
   EXPECT_EQ (report.mesh_vertices, 4u);
   EXPECT_EQ (report.mesh_faces, 2u);
+  EXPECT_DOUBLE_EQ (report.mesh_area, 1.0);
   EXPECT_GT (report.sampling_seconds, 0.0);
   EXPECT_EQ (report.normals_seconds, 0.0);
 }
@@ -123,6 +124,7 @@ TEST_F (SurfaceLoading, PlyWithFacesIsAMeshAndWithoutFacesACloud)
   ASSERT_TRUE (loadSurface (path ("cloud.ply"), options_, cloud, error, &report)) << error;
   EXPECT_FALSE (report.from_mesh);
   EXPECT_EQ (report.mesh_faces, 0u);
+  EXPECT_EQ (report.mesh_area, 0.0);
   ASSERT_EQ (cloud.size (), oriented.size ());
   for (std::size_t i = 0; i < cloud.size (); ++i)
   {

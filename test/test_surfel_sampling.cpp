@@ -201,6 +201,26 @@ TEST (SurfelSampling, PolygonsAreSampledAsFans)
   EXPECT_LT (chiSquare (halves, {samples / 2.0, samples / 2.0}), chiSquareBound (1));
 }
 
+TEST (SurfelSampling, SurfaceAreaIsTheSumOfTheTriangleAreas)
+{
+  // A right triangle of legs 3 and 4 (area 6) and a unit square given as one quad (area 1, as a
+  // fan), apart from each other; a failed compute resets the area.
+  SurfelSampling sampling;
+  Cloud cloud;
+  sampling.setNumberOfSamples (10);
+  sampling.setInputMesh (makeMesh ({{0, 0, 0}, {3, 0, 0}, {0, 4, 0}, {5, 0, 1}, {6, 0, 1}, {6, 1, 1}, {5, 1, 1}},
+                                   {{0, 1, 2}, {3, 4, 5, 6}}));
+  ASSERT_TRUE (sampling.compute (cloud));
+  EXPECT_DOUBLE_EQ (sampling.getSurfaceArea (), 7.0);
+
+  const auto level = pcl::console::getVerbosityLevel ();
+  pcl::console::setVerbosityLevel (pcl::console::L_ALWAYS);
+  sampling.setInputMesh (makeMesh ({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}, {{0, 1, 2}}));
+  EXPECT_FALSE (sampling.compute (cloud));
+  pcl::console::setVerbosityLevel (level);
+  EXPECT_EQ (sampling.getSurfaceArea (), 0.0);
+}
+
 TEST (SurfelSampling, DoubleCoordinatesAreRead)
 {
   pcl::PolygonMesh::Ptr mesh (new pcl::PolygonMesh);
@@ -283,5 +303,6 @@ TEST (SurfelSampling, Defaults)
   EXPECT_EQ (sampling.getSeed (), 0u);
   EXPECT_EQ (sampling.getClassName (), "SurfelSampling");
   EXPECT_FALSE (sampling.getInputMesh ());
+  EXPECT_EQ (sampling.getSurfaceArea (), 0.0);
 }
 } // namespace

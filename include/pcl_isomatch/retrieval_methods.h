@@ -16,6 +16,16 @@ namespace pcl
 {
 namespace isomatch
 {
+/** \brief A shape as the methods describe it: its oriented points and, when they were sampled
+  * from a mesh, the mesh's own area (SurfaceLoadingReport::mesh_area). Methods that compare sizes
+  * take that exact area; for a cloud (mesh_area 0) they estimate it from the points.
+  */
+struct ShapeSurface
+{
+  pcl::PointCloud<pcl::PointNormal>::ConstPtr points;
+  double mesh_area = 0.0;
+};
+
 /** \brief One row of the paper's Table 1: how a shape is described and how two are compared. */
 class RetrievalMethod
 {
@@ -39,8 +49,7 @@ public:
 
   /** \brief Compute the descriptor of one surface (thread-safe, deterministic). */
   virtual bool
-  describe (const pcl::PointCloud<pcl::PointNormal>::ConstPtr &surface, SignatureMatrix &descriptor,
-            std::string &error) const = 0;
+  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const = 0;
 
   /** \brief The all-against-all dissimilarity of descriptors (symmetric, zero diagonal), on
     * \a threads threads (0 = all cores), the same for any thread count.

@@ -30,6 +30,8 @@ struct SurfaceLoadingReport
   bool from_mesh = false;
   /** \brief Vertices and triangles of the mesh (after fan triangulation); 0 for a cloud. */
   std::size_t mesh_vertices = 0, mesh_faces = 0;
+  /** \brief The mesh's own area (SurfelSampling::getSurfaceArea); 0 for a cloud. */
+  double mesh_area = 0;
   /** \brief Seconds spent reading the file, sampling the mesh and estimating normals. */
   double load_seconds = 0, sampling_seconds = 0, normals_seconds = 0;
 };

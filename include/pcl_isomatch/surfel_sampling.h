@@ -94,6 +94,17 @@ public:
   bool
   compute (pcl::PointCloud<pcl::PointNormal> &output);
 
+  /** \brief The total area of the mesh's triangles (fans of its polygons), in squared units of
+    * its coordinates, as compute () summed it in double; 0 until a compute () succeeds. It is the
+    * surface's exact area, which methods comparing sizes can use instead of an estimate from the
+    * samples.
+    */
+  double
+  getSurfaceArea () const
+  {
+    return surface_area_;
+  }
+
   /** \brief The class name, as used in messages. */
   const std::string &
   getClassName () const
@@ -105,6 +116,7 @@ private:
   pcl::PolygonMesh::ConstPtr mesh_;
   std::size_t samples_ = 30000;
   unsigned seed_ = 0;
+  double surface_area_ = 0;
   std::string class_name_ = "SurfelSampling";
 };
 } // namespace isomatch

@@ -112,7 +112,7 @@ def area_weight_section(results, protocol):
         sys.exit(f"write_results_md.py: {protocol}: recomputed fps scores {plain} differ from metrics.csv")
     out = [f"Weight of the size term on {protocol} (fps + w × N × |ln (√A₁ / √A₂)|, N = {reference_points}; "
            f"w = 0 is Our method FPS, fps_area uses w = {area_weight():g}):", "", "| w | NN | FT | ST |", "|---|---|---|---|"]
-    for w in (0, 0.25, 0.5, 1, 2, 4, 8, 16, 32):
+    for w in (0, 0.25, 0.5, 1, 1.5, 2, 2.5, 3, 4, 8, 16, 32):
         combined = [[fps[i][j] + w * reference_points * size[i][j] for j in range(len(names))]
                     for i in range(len(names))]
         out.append("| " + " | ".join(str(v) for v in [w] + scores(combined, classes)) + " |")
@@ -139,7 +139,7 @@ def main():
            "paper's scale-normalised signature discards. TOSCA's classes differ in size (the row *Surface area "
            "alone* ranks by |ln (√A₁ / √A₂)| with nothing else), and most of our method's errors are between "
            "classes of different sizes: david, michael and victoria are people of different heights. *Our "
-           "method FPS + area* (`-methods fps_area`) adds N × |ln (√A₁ / √A₂)| to the signatures' "
+           f"method FPS + area* (`-methods fps_area`) adds {area_weight():g} N × |ln (√A₁ / √A₂)| to the signatures' "
            "dissimilarity, A being a mesh's own area (the sum over its triangles, `SurfelSampling::getSurfaceArea`) "
            "and a cloud's estimate from its points (`estimateSurfaceArea`); every TOSCA shape is a mesh. The "
            f"weight {area_weight():g} per histogram row (kAreaWeightPerRow) was chosen on these same collections (the tables *Weight of the size term* below), so the row "

@@ -32,10 +32,10 @@ constexpr int kGeodesicDistributionPoints = 1024;
 constexpr int kGromovHausdorffPoints = 128;
 // The neighbour whose distance sets each point's share of the surface area (estimateSurfaceArea).
 constexpr int kAreaNeighbour = 8;
-// fps_area adds this much per histogram row for each unit of |ln (√A₁ / √A₂)|: of the weights
-// docs/RESULTS.md tabulates (bench/table1.sh, from the fps and area matrices of its run), the one
-// with the highest first tier on both TOSCA-76 and TOSCA-24.
-constexpr double kAreaWeightPerRow = 1.0;
+// fps_area adds this much per histogram row for each unit of |ln (√A₁ / √A₂)|. Of the weights
+// docs/RESULTS.md tabulates (bench/table1.sh, from the fps and area matrices of its run), 1.5
+// and 2 share the highest first tier on TOSCA-76, 1.5 to 2.5 on TOSCA-24: the middle of both.
+constexpr double kAreaWeightPerRow = 2.0;
 
 // A surface's size as an isometry invariant, for the methods that compare sizes: a mesh's own
 // area, else the estimate from the points.

@@ -119,7 +119,7 @@ TEST (RetrievalMethods, UnknownNameListsTheKnownOnes)
     EXPECT_NE (pcl::isomatch::makeRetrievalMethod (name, {}, error), nullptr) << name;
 }
 
-// fps_area is fps plus 1 × N × |ln (√A₁ / √A₂)|; area is that log size ratio alone. A sphere
+// fps_area is fps plus 2 × N × |ln (√A₁ / √A₂)|; area is that log size ratio alone. A sphere
 // and the same sphere twice as large: ln 2 apart in size, identical signatures.
 TEST (RetrievalMethods, AreaMethodsAddTheLogSizeRatio)
 {
@@ -150,7 +150,7 @@ TEST (RetrievalMethods, AreaMethodsAddTheLogSizeRatio)
   ASSERT_TRUE (fps_area->dissimilarityMatrix (with_area, 1, d_area, error)) << error;
   ASSERT_TRUE (area->dissimilarityMatrix (areas, 1, d_size, error)) << error;
   EXPECT_NEAR (d_size (0, 1), std::log (2.0), 1e-5);
-  EXPECT_NEAR (d_area (0, 1) - d_plain (0, 1), 16 * std::log (2.0), 1e-4);
+  EXPECT_NEAR (d_area (0, 1) - d_plain (0, 1), 2 * 16 * std::log (2.0), 1e-4);
   EXPECT_EQ (d_area (0, 1), d_area (1, 0));
   EXPECT_EQ (d_area (0, 0), 0.0);
   // Descriptors without their area row (an old cache) are refused with one line.

@@ -94,29 +94,68 @@ def area_weight():
     return float(re.search(r"kAreaWeightPerRow = ([0-9.]+);", source).group(1))
 
 
-def area_weight_section(results, protocol):
-    """Scores of fps + w × N × (area's dissimilarity) for several w, from the run's matrices."""
-    folder = results / protocol
+# The weights of the size term the sweeps try.
+WEIGHTS = (0, 0.25, 0.5, 1, 1.5, 2, 2.5, 3, 4, 8, 16, 32)
+
+
+def reference_points(results, protocol):
+    """N as the run's -n gave it, else the library's default."""
     command = (results / f"{protocol}.command").read_text().split()
-    # N as the run's -n gave it, else the library's default.
-    reference_points = int(command[command.index("-n") + 1]) if "-n" in command else 256
+    return int(command[command.index("-n") + 1]) if "-n" in command else 256
+
+
+def size_matrices(results, protocol):
+    """Names, fps and area dissimilarities of a run, or None when it lacks either method."""
+    folder = results / protocol
     if not (folder / "dissimilarity_fps.csv").exists() or not (folder / "dissimilarity_area.csv").exists():
-        return []
+        return None
     names, fps = read_matrix(folder / "dissimilarity_fps.csv")
     _, size = read_matrix(folder / "dissimilarity_area.csv")
-    classes = [name.rstrip("0123456789") for name in names]
-    reported = {r["method"]: r for r in rows(folder / "metrics.csv")}["fps"]
-    plain = scores(fps, classes)
+    return names, fps, size
+
+
+def weighted_scores(names, fps, size, w, reference_points, keep=None):
+    """NN, FT, ST of fps + w × N × size over the shapes keep (default all)."""
+    keep = range(len(names)) if keep is None else keep
+    combined = [[fps[i][j] + w * reference_points * size[i][j] for j in keep] for i in keep]
+    return scores(combined, [names[i].rstrip("0123456789") for i in keep])
+
+
+def area_weight_section(results, protocol):
+    """Scores of fps + w × N × (area's dissimilarity) for several w, from the run's matrices."""
+    matrices = size_matrices(results, protocol)
+    if matrices is None:
+        return []
+    names, fps, size = matrices
+    n = reference_points(results, protocol)
+    reported = {r["method"]: r for r in rows(results / protocol / "metrics.csv")}["fps"]
+    plain = weighted_scores(names, fps, size, 0, n)
     # The weight 0 row must reproduce the app's own scores of fps, or the sweep ranks differently.
     if any(abs(a - float(reported[k])) > 0.11 for a, k in zip(plain, ("NN", "FT", "ST"))):
         sys.exit(f"write_results_md.py: {protocol}: recomputed fps scores {plain} differ from metrics.csv")
-    out = [f"Weight of the size term on {protocol} (fps + w × N × |ln (√A₁ / √A₂)|, N = {reference_points}; "
+    out = [f"Weight of the size term on {protocol} (fps + w × N × |ln (√A₁ / √A₂)|, N = {n}; "
            f"w = 0 is Our method FPS, fps_area uses w = {area_weight():g}):", "", "| w | NN | FT | ST |", "|---|---|---|---|"]
-    for w in (0, 0.25, 0.5, 1, 1.5, 2, 2.5, 3, 4, 8, 16, 32):
-        combined = [[fps[i][j] + w * reference_points * size[i][j] for j in range(len(names))]
-                    for i in range(len(names))]
-        out.append("| " + " | ".join(str(v) for v in [w] + scores(combined, classes)) + " |")
+    for w in WEIGHTS:
+        out.append("| " + " | ".join(str(v) for v in [w] + weighted_scores(names, fps, size, w, n)) + " |")
     return out + [""]
+
+
+def held_out_section(results):
+    """The weight chosen on TOSCA-24 alone, scored on the TOSCA-76 shapes outside TOSCA-24."""
+    small, large = size_matrices(results, "tosca24"), size_matrices(results, "tosca76")
+    if small is None or large is None:
+        return []
+    n = reference_points(results, "tosca76")
+    first_tier = {w: weighted_scores(*small, w, n)[1] for w in WEIGHTS}
+    best = [w for w in WEIGHTS if first_tier[w] == max(first_tier.values())]
+    chosen = best[len(best) // 2]
+    names, fps, size = large
+    keep = [i for i, name in enumerate(names) if name not in set(small[0])]
+    held, plain = (weighted_scores(names, fps, size, w, n, keep) for w in (chosen, 0))
+    return [f"**Held out.** The weight chosen on TOSCA-24 alone — the middle of the weights with its highest "
+            f"first tier ({', '.join(f'{w:g}' for w in best)}), w = {chosen:g} — scored on the {len(keep)} TOSCA-76 "
+            f"shapes outside TOSCA-24, each a query against the other {len(keep) - 1}: NN {held[0]}, FT {held[1]}, "
+            f"ST {held[2]}; Our method FPS (w = 0) on the same shapes: NN {plain[0]}, FT {plain[1]}, ST {plain[2]}.", ""]
 
 
 def main():
@@ -143,7 +182,8 @@ def main():
            "dissimilarity, A being a mesh's own area (the sum over its triangles, `SurfelSampling::getSurfaceArea`) "
            "and a cloud's estimate from its points (`estimateSurfaceArea`); every TOSCA shape is a mesh. The "
            f"weight {area_weight():g} per histogram row (kAreaWeightPerRow) was chosen on these same collections (the tables *Weight of the size term* below), so the row "
-           "is a tuned result, not a held-out one. It suits collections measured in one unit of length; where "
+           "is a tuned result, not a held-out one; *Held out* at the end scores the weight TOSCA-24 alone picks on "
+           "the TOSCA-76 shapes outside it. It suits collections measured in one unit of length; where "
            "shapes come at arbitrary scales (the embedded synthetic collection scales each member by 0.5–2) "
            "the scale-invariant *Our method FPS* is the one to use.", ""]
     out += protocol_section(results, docs, "tosca24", "TOSCA-24 (the paper's protocol size)")
@@ -154,6 +194,7 @@ def main():
     out += area_weight_section(results, "tosca24")
     out += protocol_section(results, docs, "tosca76", "TOSCA-76")
     out += area_weight_section(results, "tosca76")
+    out += held_out_section(results)
     (docs / "RESULTS.md").write_text("\n".join(out) + "\n")
 
 

@@ -136,6 +136,17 @@ def target_rows(cases, memory):
     return rows
 
 
+def match_split_note(cases):
+    """Where BM_Match/256's time goes: the solver (BM_Assignment, the same costs) and the χ² costs."""
+    match, assignment = case_or_none(cases, "BM_Match/256"), case_or_none(cases, "BM_Assignment/256")
+    if not match or not assignment or "columns" not in match:
+        return []
+    costs = match["cpu_s"] - assignment["cpu_s"]
+    return [f"Where BM_Match/256's {seconds(match['cpu_s'])} (CPU) go: the exact assignment takes "
+            f"{seconds(assignment['cpu_s'])} (BM_Assignment/256, on the same cost matrix), the χ² cost matrix of "
+            f"{int(match['columns'])} columns the other {seconds(costs)}.", ""]
+
+
 def cache_note(cached):
     """How the run got the signatures it matches, which it computes outside the timings."""
     if cached is None:
@@ -378,6 +389,7 @@ def main():
         "Result compares the wall-clock median with the target; CPU is the process's CPU time (all threads).",
         "",
     ]
+    out += match_split_note(cases)
 
     retrieval = case_or_none(cases, "BM_Retrieval")
     if retrieval:

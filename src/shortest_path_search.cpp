@@ -18,7 +18,7 @@ using Arc = GeodesicGraph::Arc;
 constexpr float kUnreached = std::numeric_limits<float>::infinity ();
 
 /** \brief Ask for the first arcs of a vertex to be loaded into the cache: a vertex is settled a
-  * while after it is first reached, so its arcs arrive in time instead of stalling the scan.
+  * while after its label drops, so its arcs arrive in time instead of stalling the scan.
   * Three cache lines hold 24 arcs, about the degree of an eSIG vertex; a prefetch past the
   * last arc is harmless (addresses are computed as integers, not as pointers past the array). */
 inline void
@@ -113,8 +113,7 @@ ShortestPathSearch::run (Index source, float *labels, SettledCallback &&settled)
   // Most arcs lead to vertices already settled or labelled shorter, unpredictably: the arcs
   // that improve a label are first collected without a branch per arc, then handled.
   constexpr std::ptrdiff_t chunk = 64;
-  Index improved[chunk];
-  float candidate[chunk];
+  const Arc *improving[chunk];
   while (!queue_.empty ())
   {
     const auto nearest = queue_.popMinimum ();
@@ -129,21 +128,21 @@ ShortestPathSearch::run (Index source, float *labels, SettledCallback &&settled)
       std::ptrdiff_t found = 0;
       for (; arc != chunk_end; ++arc)
       {
-        const float length = nearest.key + arc->length;
-        improved[found] = arc->target;
-        candidate[found] = length;
-        found += length < labels[arc->target];
+        improving[found] = arc;
+        found += nearest.key + arc->length < labels[arc->target];
       }
       for (std::ptrdiff_t i = 0; i < found; ++i)
       {
-        const Index v = improved[i];
+        const Index v = improving[i]->target;
+        const float candidate = nearest.key + improving[i]->length;
         // A parallel arc earlier in the chunk may have lowered the label further.
-        if (!(candidate[i] < labels[v]))
+        if (!(candidate < labels[v]))
           continue;
-        if (!queue_.contains (v))
-          prefetchArcs (graph_.arcsBegin (v));
-        labels[v] = candidate[i];
-        queue_.insertOrDecrease (v, candidate[i]);
+        // Every time, not only when v is first reached: that test would be an unpredictable
+        // branch, and a repeated prefetch costs less.
+        prefetchArcs (graph_.arcsBegin (v));
+        labels[v] = candidate;
+        queue_.insertOrDecrease (v, candidate);
       }
     }
   }

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace pcl
@@ -26,7 +27,7 @@ class IndexedHeap
     };
 
     explicit IndexedHeap (std::size_t vertices)
-      : entries_ (vertices), position_ (vertices, kNotQueued)
+      : entries_ (vertices + kArity, kVacant), position_ (vertices, kNotQueued)
     {}
 
     bool
@@ -35,19 +36,17 @@ class IndexedHeap
       return size_ == 0;
     }
 
-    bool
-    contains (Index vertex) const
-    {
-      return position_[vertex] != kNotQueued;
-    }
-
     /** \brief Queue \a vertex with \a key, or lower its key to \a key (not above its current). */
     void
     insertOrDecrease (Index vertex, float key)
     {
-      std::size_t hole = position_[vertex];
-      if (hole == kNotQueued)
-        hole = size_++;
+      // Whether the vertex is new to the queue is unpredictable, so the slot is chosen by a mask
+      // (GCC turns a plain select here into a branch): a queued vertex's slot is below size_,
+      // kNotQueued is above it.
+      const std::size_t position = position_[vertex];
+      const std::size_t is_new = position >= size_;
+      std::size_t hole = position ^ ((position ^ size_) & (0 - is_new));
+      size_ += is_new;
       while (hole > 0)
       {
         const std::size_t parent = (hole - 1) / kArity;
@@ -66,19 +65,22 @@ class IndexedHeap
       const Entry top = entries_[0];
       position_[top.vertex] = kNotQueued;
       const std::size_t size = --size_;
+      const Entry last = entries_[size];
+      entries_[size] = kVacant;
       if (size == 0)
         return top;
-      const Entry last = entries_[size];
       std::size_t hole = 0;
       for (;;)
       {
         const std::size_t first_child = kArity * hole + 1;
         if (first_child >= size)
           break;
-        const std::size_t end = first_child + kArity < size ? first_child + kArity : size;
+        // Vacant slots past the end hold +inf, so every node has four children to compare. Kept
+        // a loop, GCC selects the smallest without branches; unrolled, it branches.
         std::size_t smallest = first_child;
         float smallest_key = entries_[first_child].key;
-        for (std::size_t child = first_child + 1; child < end; ++child)
+#pragma GCC unroll 1
+        for (std::size_t child = first_child + 1; child < first_child + kArity; ++child)
           if (entries_[child].key < smallest_key)
           {
             smallest_key = entries_[child].key;
@@ -98,13 +100,17 @@ class IndexedHeap
     clear ()
     {
       for (std::size_t slot = 0; slot < size_; ++slot)
+      {
         position_[entries_[slot].vertex] = kNotQueued;
+        entries_[slot] = kVacant;
+      }
       size_ = 0;
     }
 
   private:
     static constexpr Index kNotQueued = static_cast<Index> (-1);
     static constexpr std::size_t kArity = 4;
+    static constexpr Entry kVacant = {std::numeric_limits<float>::infinity (), kNotQueued};
 
     void
     place (const Entry &entry, std::size_t slot)
@@ -113,7 +119,8 @@ class IndexedHeap
       position_[entry.vertex] = static_cast<Index> (slot);
     }
 
-    /** Slots 0 … size_ − 1 hold the heap; one slot per vertex is room enough. */
+    /** Slots 0 … size_ − 1 hold the heap, the others are kVacant; one slot per vertex, plus
+      * the children of the last, is room enough. */
     std::vector<Entry> entries_;
     std::size_t size_ = 0;
     /** The slot of each vertex in entries_, or kNotQueued. */
@@ -132,7 +139,7 @@ class IndexedHeap
   * vertices with equal labels, so every run gives the distances Boost's
   * dijkstra_shortest_paths gives, bit for bit (test_shortest_path_search checks it). The queue
   * is a 4-ary heap with decrease-key; a vertex's arcs are scanned without branching on each
-  * one, and they are prefetched when the vertex is first reached.
+  * one, and they are prefetched whenever its label drops.
   */
 class ShortestPathSearch
 {

@@ -110,11 +110,16 @@ GeodesicFPS::computeRows (std::vector<pcl::index_t> &reference_indices, Eigen::M
   const std::vector<Index> vertex_of = graph_->breadthFirstOrder (lowest);
   const GeodesicGraph component = graph_->inducedSubgraph (vertex_of);
   std::vector<Index> chosen (reference_points_);
-  // Vertices of the other components stay unreachable.
+  // The rows fill the columns of the component's vertices; no pass over the whole matrix
+  // before them, which would also take its page faults on this thread alone.
   if (surface_distances)
-    surface_distances->setConstant (reference_points_, static_cast<Eigen::Index> (vertices),
-                                    std::numeric_limits<float>::infinity ());
+    surface_distances->resize (reference_points_, static_cast<Eigen::Index> (vertices));
   gdm = sampleWithGDM (component, vertex_of, chosen, surface_distances);
+  // Vertices of the other components stay unreachable.
+  if (surface_distances && dropped_vertices_ > 0)
+    for (Index v = 0; v < vertices; ++v)
+      if (labels[v] != largest)
+        surface_distances->col (v).setConstant (std::numeric_limits<float>::infinity ());
   reference_indices.resize (chosen.size ());
   for (std::size_t i = 0; i < chosen.size (); ++i)
     reference_indices[i] = static_cast<pcl::index_t> (vertex_of[chosen[i]]);

@@ -93,7 +93,13 @@ GeodesicGraph::inducedSubgraph (const std::vector<Index> &vertices) const
     renumbered[vertices[i]] = static_cast<Index> (i);
   }
   std::vector<Index> offsets (vertices.size () + 1, 0);
+  // Room for every arc of the listed vertices, all kept when they form whole components (the
+  // usual case): growing the array instead costs more than the copy itself.
+  std::size_t degrees = 0;
+  for (const Index v : vertices)
+    degrees += offsets_[v + 1] - offsets_[v];
   std::vector<Arc> arcs;
+  arcs.reserve (degrees);
   for (std::size_t i = 0; i < vertices.size (); ++i)
   {
     for (const Arc *arc = arcsBegin (vertices[i]); arc != arcsEnd (vertices[i]); ++arc)

@@ -12,6 +12,13 @@ namespace
 {
 constexpr std::int64_t kMaxCoordinate = (std::int64_t{1} << 21) - 1;
 constexpr std::uint64_t kEmptyKey = std::numeric_limits<std::uint64_t>::max ();
+
+/** The first slot of a key in an open-addressing table of mask + 1 (a power of two) slots. */
+inline std::size_t
+firstSlot (std::uint64_t key, std::size_t mask)
+{
+  return static_cast<std::size_t> ((key * 0x9E3779B97F4A7C15ull) >> 20) & mask;
+}
 } // namespace
 
 UniformGrid::UniformGrid (const std::vector<Eigen::Vector3f> &points, double cell_size)
@@ -59,7 +66,7 @@ UniformGrid::UniformGrid (const std::vector<Eigen::Vector3f> &points, double cel
   table_.assign (slots, {kEmptyKey, kNone});
   for (std::size_t cell = 0; cell < cell_keys_.size (); ++cell)
   {
-    std::size_t slot = static_cast<std::size_t> ((cell_keys_[cell] * 0x9E3779B97F4A7C15ull) >> 20) & (slots - 1);
+    std::size_t slot = firstSlot (cell_keys_[cell], slots - 1);
     while (table_[slot].first != kEmptyKey)
       slot = (slot + 1) & (slots - 1);
     table_[slot] = {cell_keys_[cell], static_cast<Index> (cell)};
@@ -97,18 +104,31 @@ UniformGrid::forSurface (const std::vector<Eigen::Vector3f> &points, double poin
   const double n = static_cast<double> (points.size ());
   // The points per non-empty cell grow with the cell size h, as h² on a surface once cells are
   // much wider than the spacing, faster near it. Start from a surface of area extent², then
-  // correct h twice by the growth measured between trials (a count of distinct cells each).
-  std::vector<std::uint64_t> keys (points.size ());
+  // correct h twice by the growth measured between trials (a count of distinct cells each, in
+  // a hash set: sorting the keys costs several times more).
+  std::size_t slots = 1;
+  while (slots < 2 * points.size ())
+    slots *= 2;
+  std::vector<Key> seen (slots);
   const auto pointsPerCell = [&] (double cell_size) {
-    for (std::size_t i = 0; i < points.size (); ++i)
+    std::fill (seen.begin (), seen.end (), kEmptyKey);
+    std::size_t cells = 0;
+    for (const Eigen::Vector3f &p : points)
     {
       std::int64_t c[3];
       for (int axis = 0; axis < 3; ++axis)
-        c[axis] = std::min (static_cast<std::int64_t> ((points[i][axis] - origin[axis]) / cell_size), kMaxCoordinate);
-      keys[i] = pack (c[0], c[1], c[2]);
+        c[axis] = std::min (static_cast<std::int64_t> ((p[axis] - origin[axis]) / cell_size), kMaxCoordinate);
+      const Key key = pack (c[0], c[1], c[2]);
+      std::size_t slot = firstSlot (key, slots - 1);
+      while (seen[slot] != kEmptyKey && seen[slot] != key)
+        slot = (slot + 1) & (slots - 1);
+      if (seen[slot] == kEmptyKey)
+      {
+        seen[slot] = key;
+        ++cells;
+      }
     }
-    std::sort (keys.begin (), keys.end ());
-    return n / static_cast<double> (std::unique (keys.begin (), keys.end ()) - keys.begin ());
+    return n / static_cast<double> (cells);
   };
   double size = extent * std::sqrt (points_per_cell / n), found = pointsPerCell (size), growth = 2.0;
   for (int correction = 0; correction < 2; ++correction)
@@ -145,7 +165,7 @@ UniformGrid::find (Key key) const
   if (table_.empty ())
     return kNone;
   const std::size_t mask = table_.size () - 1;
-  for (std::size_t slot = static_cast<std::size_t> ((key * 0x9E3779B97F4A7C15ull) >> 20) & mask;;
+  for (std::size_t slot = firstSlot (key, mask);;
        slot = (slot + 1) & mask)
   {
     if (table_[slot].first == key)

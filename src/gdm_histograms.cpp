@@ -88,45 +88,44 @@ computeGDMHistograms (const Eigen::MatrixXf &gdm, int bins, float range)
 
 namespace
 {
-/** Counts one row's entries per bin: the finite ones, or only those below \a limit. Returns
-  * false if the row holds a negative or NaN distance. */
-bool
-countRow (const float *row, Eigen::Index vertices, int bins, float scale, float limit, std::vector<std::uint32_t> &counts)
+/** The bins of one histogram of a row: \a bins of width 1 / scale from 0, the last one open
+  * above; the entries at or beyond \a limit are left out. */
+struct RowBins
 {
-  counts.assign (static_cast<std::size_t> (bins), 0);
+  int bins;
+  float scale;
+  float limit;
+};
+
+/** Counts one row's entries into the bins of \a first, then those of \a second (none when its
+  * limit is −inf), in one pass. Returns false if the row holds a negative or NaN distance. */
+bool
+countRow (const float *row, Eigen::Index vertices, const RowBins &first, const RowBins &second,
+          std::vector<std::uint32_t> &counts)
+{
+  counts.assign (static_cast<std::size_t> (first.bins + second.bins), 0);
+  std::uint32_t *const first_counts = counts.data (), *const second_counts = counts.data () + first.bins;
   for (Eigen::Index v = 0; v < vertices; ++v)
   {
     const float d = row[v];
     if (!(d >= 0.f))
       return false;
-    if (d < limit)
-      ++counts[binOf (d, scale, bins)];
+    if (d < first.limit)
+      ++first_counts[binOf (d, first.scale, first.bins)];
+    if (d < second.limit)
+      ++second_counts[binOf (d, second.scale, second.bins)];
   }
   return true;
 }
-} // namespace
 
+/** The histograms of \a first and \a second side by side, each row of each summing to 1, or an
+  * empty matrix after a PCL_ERROR of \a method's. */
 SignatureMatrix
-computeSurfaceDistanceHistograms (const DistanceRows &surface_distances, int bins, float range, bool local,
-                                  unsigned int threads)
+countRows (const char *method, const DistanceRows &surface_distances, const RowBins &first, const RowBins &second,
+           unsigned int threads)
 {
   const Eigen::Index n = surface_distances.rows ();
-  if (bins < 1 || n < 1 || surface_distances.cols () < 1)
-  {
-    PCL_ERROR ("[pcl::isomatch::computeSurfaceDistanceHistograms] need at least one row, one column and one bin, got %ld×%ld and %d bins.\n",
-               static_cast<long> (n), static_cast<long> (surface_distances.cols ()), bins);
-    return {};
-  }
-  if (!(range > 0.f) || !std::isfinite (range))
-  {
-    PCL_ERROR ("[pcl::isomatch::computeSurfaceDistanceHistograms] the range of the bins must be positive and finite, got %g.\n",
-               range);
-    return {};
-  }
-  const float scale = static_cast<float> (bins) / range;
-  // Entries below the limit are counted: every finite one, or those below the range when local.
-  const float limit = local ? range : std::numeric_limits<float>::infinity ();
-  SignatureMatrix signature (n, bins);
+  SignatureMatrix signature (n, first.bins + second.bins);
   // 0: fine, 1: a negative or NaN distance, 2: nothing to count; rows are independent, so the
   // thread count does not change the result.
   std::vector<int> row_state (static_cast<std::size_t> (n), 0);
@@ -136,33 +135,86 @@ computeSurfaceDistanceHistograms (const DistanceRows &surface_distances, int bin
 #pragma omp for schedule (static)
     for (Eigen::Index i = 0; i < n; ++i)
     {
-      if (!countRow (surface_distances.row (i).data (), surface_distances.cols (), bins, scale, limit, counts))
+      if (!countRow (surface_distances.row (i).data (), surface_distances.cols (), first, second, counts))
       {
         row_state[i] = 1;
         continue;
       }
-      std::uint64_t entries = 0;
-      for (int b = 0; b < bins; ++b)
-        entries += counts[b];
-      if (entries == 0)
+      int offset = 0;
+      for (const RowBins *part : {&first, &second})
       {
-        row_state[i] = 2;
-        continue;
+        std::uint64_t entries = 0;
+        for (int b = offset; b < offset + part->bins; ++b)
+          entries += counts[b];
+        if (part->bins > 0 && entries == 0)
+          row_state[i] = 2;
+        else
+          for (int b = offset; b < offset + part->bins; ++b)
+            signature (i, b) = static_cast<float> (static_cast<double> (counts[b]) / static_cast<double> (entries));
+        offset += part->bins;
       }
-      for (int b = 0; b < bins; ++b)
-        signature (i, b) = static_cast<float> (static_cast<double> (counts[b]) / static_cast<double> (entries));
     }
   }
   for (Eigen::Index i = 0; i < n; ++i)
     if (row_state[i] != 0)
     {
-      PCL_ERROR (row_state[i] == 1
-                     ? "[pcl::isomatch::computeSurfaceDistanceHistograms] row %ld holds a negative or NaN distance.\n"
-                     : "[pcl::isomatch::computeSurfaceDistanceHistograms] row %ld has no distance to count.\n",
-                 static_cast<long> (i));
+      PCL_ERROR (row_state[i] == 1 ? "[pcl::isomatch::%s] row %ld holds a negative or NaN distance.\n"
+                                   : "[pcl::isomatch::%s] row %ld has no distance to count.\n",
+                 method, static_cast<long> (i));
       return {};
     }
   return signature;
+}
+
+/** Whether \a range can end bins, after a PCL_ERROR of \a method's if not. */
+bool
+checkRange (const char *method, float range)
+{
+  if (range > 0.f && std::isfinite (range))
+    return true;
+  PCL_ERROR ("[pcl::isomatch::%s] the range of the bins must be positive and finite, got %g.\n", method, range);
+  return false;
+}
+
+constexpr RowBins kNoBins = {0, 0.f, -std::numeric_limits<float>::infinity ()};
+} // namespace
+
+SignatureMatrix
+computeSurfaceDistanceHistograms (const DistanceRows &surface_distances, int bins, float range, bool local,
+                                  unsigned int threads)
+{
+  const char *const method = "computeSurfaceDistanceHistograms";
+  const Eigen::Index n = surface_distances.rows ();
+  if (bins < 1 || n < 1 || surface_distances.cols () < 1)
+  {
+    PCL_ERROR ("[pcl::isomatch::%s] need at least one row, one column and one bin, got %ld×%ld and %d bins.\n",
+               method, static_cast<long> (n), static_cast<long> (surface_distances.cols ()), bins);
+    return {};
+  }
+  if (!checkRange (method, range))
+    return {};
+  // Entries below the limit are counted: every finite one, or those below the range when local.
+  const float limit = local ? range : std::numeric_limits<float>::infinity ();
+  return countRows (method, surface_distances, {bins, static_cast<float> (bins) / range, limit}, kNoBins, threads);
+}
+
+SignatureMatrix
+computeSurfaceAndLocalDistanceHistograms (const DistanceRows &surface_distances, int bins, float range,
+                                          int local_bins, float local_range, unsigned int threads)
+{
+  const char *const method = "computeSurfaceAndLocalDistanceHistograms";
+  const Eigen::Index n = surface_distances.rows ();
+  if (bins < 1 || local_bins < 1 || n < 1 || surface_distances.cols () < 1)
+  {
+    PCL_ERROR ("[pcl::isomatch::%s] need at least one row, one column and one bin of each kind, got %ld×%ld, %d and %d bins.\n",
+               method, static_cast<long> (n), static_cast<long> (surface_distances.cols ()), bins, local_bins);
+    return {};
+  }
+  if (!checkRange (method, range) || !checkRange (method, local_range))
+    return {};
+  return countRows (method, surface_distances,
+                    {bins, static_cast<float> (bins) / range, std::numeric_limits<float>::infinity ()},
+                    {local_bins, static_cast<float> (local_bins) / local_range, local_range}, threads);
 }
 
 SignatureMatrix

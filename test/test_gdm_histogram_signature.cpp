@@ -195,6 +195,56 @@ TEST (GDMHistograms, SurfaceDistanceHistogramsEqualAPlainCountOnAnyThreadCount)
   }
 }
 
+TEST (GDMHistograms, SurfaceAndLocalHistogramsInOnePassEqualPlainCounts)
+{
+  const float inf = std::numeric_limits<float>::infinity ();
+  std::mt19937 rng (5);
+  std::uniform_real_distribution<float> value (0.f, 4.f);
+  DistanceRows rows (6, 999);
+  for (Eigen::Index i = 0; i < rows.size (); ++i)
+  {
+    const float d = value (rng);
+    rows.data ()[i] = d < 0.2f ? inf : d < 0.4f ? std::floor (d * 10.f) / 4.f : d;
+  }
+  const int bins = 4, local_bins = 3;
+  const float range = 2.5f, local_range = 0.75f;
+  // Column b of the plain count of one histogram: bins of width range / count, entries at or
+  // beyond the limit left out.
+  const auto plainCount = [&] (Eigen::Index i, int count, float bin_range, float limit, SignatureMatrix &out, int first) {
+    std::vector<double> counts (count, 0.);
+    double entries = 0.;
+    for (Eigen::Index v = 0; v < rows.cols (); ++v)
+    {
+      const float d = rows (i, v);
+      if (!(d < limit))
+        continue;
+      const float position = d * (static_cast<float> (count) / bin_range);
+      counts[position >= count ? count - 1 : static_cast<int> (position)] += 1.;
+      entries += 1.;
+    }
+    for (int b = 0; b < count; ++b)
+      out (i, first + b) = static_cast<float> (counts[b] / entries);
+  };
+  SignatureMatrix expected (rows.rows (), bins + local_bins);
+  for (Eigen::Index i = 0; i < rows.rows (); ++i)
+  {
+    plainCount (i, bins, range, inf, expected, 0);
+    plainCount (i, local_bins, local_range, local_range, expected, bins);
+  }
+  for (const unsigned int threads : {1u, 2u, 3u, 0u})
+    EXPECT_TRUE (computeSurfaceAndLocalDistanceHistograms (rows, bins, range, local_bins, local_range, threads) ==
+                 expected)
+        << threads << " threads";
+  // A row with nothing below the local range, bad bin counts and ranges give no signature.
+  rows.row (2).setConstant (1.f);
+  EXPECT_EQ (computeSurfaceAndLocalDistanceHistograms (rows, bins, range, local_bins, local_range).size (), 0);
+  EXPECT_EQ (computeSurfaceAndLocalDistanceHistograms (rows, bins, range, local_bins, 2.f).cols (), bins + local_bins);
+  EXPECT_EQ (computeSurfaceAndLocalDistanceHistograms (rows, bins, range, 0, 2.f).size (), 0);
+  EXPECT_EQ (computeSurfaceAndLocalDistanceHistograms (rows, bins, -1.f, local_bins, 2.f).size (), 0);
+  rows (0, 0) = std::numeric_limits<float>::quiet_NaN ();
+  EXPECT_EQ (computeSurfaceAndLocalDistanceHistograms (rows, bins, range, local_bins, 2.f).size (), 0);
+}
+
 TEST (GDMHistograms, CentralityClassesSplitTheDistanceBins)
 {
   const float inf = std::numeric_limits<float>::infinity ();

@@ -67,6 +67,22 @@ SignatureMatrix
 computeSurfaceDistanceHistograms (const DistanceRows &surface_distances, int bins, float range,
                                   bool local = false, unsigned int threads = 1);
 
+/** \brief computeSurfaceDistanceHistograms (surface_distances, bins, range) and
+  * computeSurfaceDistanceHistograms (surface_distances, local_bins, local_range, true) side by
+  * side, counted in one pass over the distances instead of two.
+  * \param[in] surface_distances N × V, as for computeSurfaceDistanceHistograms
+  * \param[in] bins the number B of bins of the histograms over [0, range], at least 1
+  * \param[in] range their upper end, positive and finite
+  * \param[in] local_bins the number L of bins of the local histograms, at least 1
+  * \param[in] local_range their upper end, positive and finite
+  * \param[in] threads as for computeSurfaceDistanceHistograms
+  * \return the N × (B + L) matrix of both signatures; an empty matrix (after a PCL_ERROR) when
+  * either would be empty
+  */
+SignatureMatrix
+computeSurfaceAndLocalDistanceHistograms (const DistanceRows &surface_distances, int bins, float range,
+                                          int local_bins, float local_range, unsigned int threads = 1);
+
 /** \brief For each reference point, the joint histogram of (geodesic distance to a surface
   * point, how central that point is): B distance bins over [0, range] (the last one open above)
   * times C centrality classes, flattened distance-major (column b·C + c).

@@ -174,16 +174,21 @@ histograms (const Eigen::MatrixXf &gdm, const DistanceRows *surface_distances, c
     range = 1.f;
   if (!surface_distances)
     return computeGDMHistograms (gdm, parameters.bins, range);
-  const SignatureMatrix global =
-      parameters.centrality_classes > 1
+  const float local_range = mean > 0.f ? kLocalRangeFactor * mean : 1.f;
+  // The global histograms, followed by the local ones when one pass counts both (without
+  // centrality classes).
+  const bool one_pass = parameters.centrality_classes <= 1 && parameters.local_bins > 0;
+  const SignatureMatrix counted =
+      one_pass ? computeSurfaceAndLocalDistanceHistograms (*surface_distances, parameters.bins, range,
+                                                          parameters.local_bins, local_range, threads)
+      : parameters.centrality_classes > 1
           ? computeCentralityDistanceHistograms (*surface_distances, parameters.bins, range, parameters.centrality_classes)
           : computeSurfaceDistanceHistograms (*surface_distances, parameters.bins, range, false, threads);
-  if (global.size () == 0)
+  if (counted.size () == 0)
     return {};
-  SignatureMatrix local (global.rows (), 0);
-  if (parameters.local_bins > 0)
+  SignatureMatrix local (counted.rows (), 0);
+  if (parameters.local_bins > 0 && !one_pass)
   {
-    const float local_range = mean > 0.f ? kLocalRangeFactor * mean : 1.f;
     local = computeSurfaceDistanceHistograms (*surface_distances, parameters.local_bins, local_range, true, threads);
     if (local.size () == 0)
       return {};
@@ -196,11 +201,11 @@ histograms (const Eigen::MatrixXf &gdm, const DistanceRows *surface_distances, c
       return {};
   }
   if (local.cols () == 0 && spectrum.size () == 0)
-    return global;
-  SignatureMatrix rows (global.rows (), global.cols () + local.cols () + spectrum.size ());
-  rows.leftCols (global.cols ()) = global;
-  rows.middleCols (global.cols (), local.cols ()) = local;
-  rows.rightCols (spectrum.size ()) = spectrum.replicate (global.rows (), 1);
+    return counted;
+  SignatureMatrix rows (counted.rows (), counted.cols () + local.cols () + spectrum.size ());
+  rows.leftCols (counted.cols ()) = counted;
+  rows.middleCols (counted.cols (), local.cols ()) = local;
+  rows.rightCols (spectrum.size ()) = spectrum.replicate (counted.rows (), 1);
   return rows;
 }
 } // namespace signature_detail

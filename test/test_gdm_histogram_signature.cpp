@@ -155,19 +155,53 @@ TEST (GDMHistograms, SurfaceDistanceHistogramsCountTheFiniteEntries)
   EXPECT_EQ (computeSurfaceDistanceHistograms (bad, 3, 3.f).size (), 0);
 }
 
+namespace
+{
+// Distance rows with entries on bin edges (multiples of 1/4 below 0.4), unreachable ones (+inf)
+// and the rest uniform in [0, 4).
+DistanceRows
+randomDistanceRows (Eigen::Index rows, Eigen::Index columns, unsigned seed)
+{
+  const float inf = std::numeric_limits<float>::infinity ();
+  std::mt19937 rng (seed);
+  std::uniform_real_distribution<float> value (0.f, 4.f);
+  DistanceRows distances (rows, columns);
+  for (Eigen::Index i = 0; i < distances.size (); ++i)
+  {
+    const float d = value (rng);
+    distances.data ()[i] = d < 0.2f ? inf : d < 0.4f ? std::floor (d * 10.f) / 4.f : d;
+  }
+  return distances;
+}
+
+// The histogram of row i counted plainly: \a bins bins of width range / bins, the last one open
+// above, entries at or beyond \a limit left out.
+std::vector<float>
+plainHistogram (const DistanceRows &rows, Eigen::Index i, int bins, float range, float limit)
+{
+  std::vector<double> counts (bins, 0.);
+  double entries = 0.;
+  for (Eigen::Index v = 0; v < rows.cols (); ++v)
+  {
+    const float d = rows (i, v);
+    if (!(d < limit))
+      continue;
+    const float position = d * (static_cast<float> (bins) / range);
+    counts[position >= bins ? bins - 1 : static_cast<int> (position)] += 1.;
+    entries += 1.;
+  }
+  std::vector<float> histogram (bins);
+  for (int b = 0; b < bins; ++b)
+    histogram[b] = static_cast<float> (counts[b] / entries);
+  return histogram;
+}
+} // namespace
+
 // Rows longer than the counting chunks, entries on bin edges, beyond the range and unreachable:
 // every thread count gives the histogram a plain count gives, bit for bit.
 TEST (GDMHistograms, SurfaceDistanceHistogramsEqualAPlainCountOnAnyThreadCount)
 {
-  const float inf = std::numeric_limits<float>::infinity ();
-  std::mt19937 rng (3);
-  std::uniform_real_distribution<float> value (0.f, 4.f);
-  DistanceRows rows (7, 1001);
-  for (Eigen::Index i = 0; i < rows.size (); ++i)
-  {
-    const float d = value (rng);
-    rows.data ()[i] = d < 0.2f ? inf : d < 0.4f ? std::floor (d * 10.f) / 4.f : d;
-  }
+  const DistanceRows rows = randomDistanceRows (7, 1001, 3);
   const int bins = 5;
   const float range = 2.5f;
   for (const bool local : {false, true})
@@ -175,19 +209,9 @@ TEST (GDMHistograms, SurfaceDistanceHistogramsEqualAPlainCountOnAnyThreadCount)
     SignatureMatrix expected (rows.rows (), bins);
     for (Eigen::Index i = 0; i < rows.rows (); ++i)
     {
-      std::vector<double> counts (bins, 0.);
-      double entries = 0.;
-      for (Eigen::Index v = 0; v < rows.cols (); ++v)
-      {
-        const float d = rows (i, v);
-        if (d == inf || (local && d >= range))
-          continue;
-        const float position = d * (static_cast<float> (bins) / range);
-        counts[position >= bins ? bins - 1 : static_cast<int> (position)] += 1.;
-        entries += 1.;
-      }
+      const auto histogram = plainHistogram (rows, i, bins, range, local ? range : std::numeric_limits<float>::infinity ());
       for (int b = 0; b < bins; ++b)
-        expected (i, b) = static_cast<float> (counts[b] / entries);
+        expected (i, b) = histogram[b];
     }
     for (const unsigned int threads : {1u, 2u, 3u, 0u})
       EXPECT_TRUE (computeSurfaceDistanceHistograms (rows, bins, range, local, threads) == expected)
@@ -197,39 +221,18 @@ TEST (GDMHistograms, SurfaceDistanceHistogramsEqualAPlainCountOnAnyThreadCount)
 
 TEST (GDMHistograms, SurfaceAndLocalHistogramsInOnePassEqualPlainCounts)
 {
-  const float inf = std::numeric_limits<float>::infinity ();
-  std::mt19937 rng (5);
-  std::uniform_real_distribution<float> value (0.f, 4.f);
-  DistanceRows rows (6, 999);
-  for (Eigen::Index i = 0; i < rows.size (); ++i)
-  {
-    const float d = value (rng);
-    rows.data ()[i] = d < 0.2f ? inf : d < 0.4f ? std::floor (d * 10.f) / 4.f : d;
-  }
+  DistanceRows rows = randomDistanceRows (6, 999, 5);
   const int bins = 4, local_bins = 3;
   const float range = 2.5f, local_range = 0.75f;
-  // Column b of the plain count of one histogram: bins of width range / count, entries at or
-  // beyond the limit left out.
-  const auto plainCount = [&] (Eigen::Index i, int count, float bin_range, float limit, SignatureMatrix &out, int first) {
-    std::vector<double> counts (count, 0.);
-    double entries = 0.;
-    for (Eigen::Index v = 0; v < rows.cols (); ++v)
-    {
-      const float d = rows (i, v);
-      if (!(d < limit))
-        continue;
-      const float position = d * (static_cast<float> (count) / bin_range);
-      counts[position >= count ? count - 1 : static_cast<int> (position)] += 1.;
-      entries += 1.;
-    }
-    for (int b = 0; b < count; ++b)
-      out (i, first + b) = static_cast<float> (counts[b] / entries);
-  };
   SignatureMatrix expected (rows.rows (), bins + local_bins);
   for (Eigen::Index i = 0; i < rows.rows (); ++i)
   {
-    plainCount (i, bins, range, inf, expected, 0);
-    plainCount (i, local_bins, local_range, local_range, expected, bins);
+    const auto global = plainHistogram (rows, i, bins, range, std::numeric_limits<float>::infinity ());
+    const auto local = plainHistogram (rows, i, local_bins, local_range, local_range);
+    for (int b = 0; b < bins; ++b)
+      expected (i, b) = global[b];
+    for (int b = 0; b < local_bins; ++b)
+      expected (i, bins + b) = local[b];
   }
   for (const unsigned int threads : {1u, 2u, 3u, 0u})
     EXPECT_TRUE (computeSurfaceAndLocalDistanceHistograms (rows, bins, range, local_bins, local_range, threads) ==

@@ -470,6 +470,37 @@ TEST (ESIGEstimation, RejectsInvalidInput)
   EXPECT_TRUE (esig.compute (graph));
 }
 
+// Squared float distances underflow on a surface 1e-22 across and overflow on one 1e25 across,
+// and every sphere of influence meets every other when all points coincide: such clouds are
+// refused, rather than turned into a graph of wrong or quadratically many edges.
+TEST (ESIGEstimation, RefusesSurfacesFloatDistancesCannotMeasure)
+{
+  for (const float scale : {1e-22f, 0.f, 1e25f})
+  {
+    const Cloud::Ptr cloud = samplePlane (100, 29);
+    for (auto &p : *cloud)
+      p.getVector3fMap () *= scale;
+    Estimation esig;
+    esig.setInputCloud (cloud);
+    esig.setInputNormals (cloud);
+    GeodesicGraph graph = GeodesicGraph::fromEdges (1, {}, {});
+    EXPECT_FALSE (esig.compute (graph)) << "scale " << scale;
+    EXPECT_EQ (graph.getNumberOfVertices (), 1u) << "scale " << scale;
+  }
+  // The ends of the range still measure.
+  for (const float scale : {1e-14f, 1e14f})
+  {
+    const Cloud::Ptr cloud = samplePlane (100, 29);
+    for (auto &p : *cloud)
+      p.getVector3fMap () *= scale;
+    Estimation esig;
+    esig.setInputCloud (cloud);
+    esig.setInputNormals (cloud);
+    GeodesicGraph graph;
+    EXPECT_TRUE (esig.compute (graph)) << "scale " << scale;
+  }
+}
+
 TEST (ESIGEstimation, WorksWithSeparateNormals)
 {
   const Cloud::Ptr surfels = samplePlane (1000, 31);

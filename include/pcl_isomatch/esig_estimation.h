@@ -18,6 +18,14 @@ namespace pcl
 {
 namespace isomatch
 {
+/** \brief The smallest and largest bounding box diagonals, in units, of a surface whose point
+  * spacings float distances measure: below, squared distances between neighbours underflow; above,
+  * they overflow, and every sphere of influence would meet every other. ESIGEstimation,
+  * computeSignature and loadSurface refuse surfaces outside this range; the signature is scale
+  * invariant, so a rescaled surface loses nothing.
+  */
+constexpr double kSmallestSurfaceExtent = 1e-15, kLargestSurfaceExtent = 1e15;
+
 namespace esig_detail
 {
 /** \brief An edge found by the sphere test, before the outlier pruning. */
@@ -182,7 +190,9 @@ class ESIGEstimation : public pcl::PCLBase<PointInT>
       * \param[out] graph the eSIG, one vertex per point
       * \return false (after a PCL_ERROR, leaving \a graph untouched) when the input is empty,
       * the normals are missing or differ in number from the cloud, k is not in [1, number of
-      * finite points − 1], or the normal angle or fence factor is negative or NaN
+      * finite points − 1], the finite points' bounding box diagonal is outside
+      * [kSmallestSurfaceExtent, kLargestSurfaceExtent], or the normal angle or fence factor is
+      * negative or NaN
       */
     bool
     compute (GeodesicGraph &graph);
@@ -207,10 +217,10 @@ class ESIGEstimation : public pcl::PCLBase<PointInT>
     void
     prepareSearch (const std::vector<bool> &searchable);
 
-    /** \brief Unit normals (zero where unusable) and finiteness per vertex; returns the number
-      * of finite points. */
+    /** \brief Unit normals (zero where unusable) and finiteness per vertex, and the bounding box
+      * diagonal of the finite points; returns the number of finite points. */
     std::size_t
-    prepareVertices (std::vector<Eigen::Vector3f> &unit_normal, std::vector<bool> &searchable) const;
+    prepareVertices (std::vector<Eigen::Vector3f> &unit_normal, std::vector<bool> &searchable, double &extent) const;
 
     /** \brief The radius of every vertex's sphere of influence (0 for unsearchable ones). */
     std::vector<float>

@@ -31,13 +31,6 @@ namespace isomatch
   */
 constexpr std::size_t kDefaultMaxGraphPoints = 30000;
 
-/** \brief The smallest and largest bounding box diagonals, in units, of a surface whose point
-  * spacings float distances measure: below, squared distances between neighbours underflow; above,
-  * they overflow. computeSignature and loadSurface refuse surfaces outside this range; the
-  * signature is scale invariant, so a rescaled surface loses nothing.
-  */
-constexpr double kSmallestSurfaceExtent = 1e-15, kLargestSurfaceExtent = 1e15;
-
 /** \brief Which distances each reference point's histogram counts. */
 enum class HistogramSource
 {

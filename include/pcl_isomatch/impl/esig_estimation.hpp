@@ -111,7 +111,7 @@ ESIGEstimation<PointInT, PointNT>::prepareSearch (const std::vector<bool> &searc
 
 template <typename PointInT, typename PointNT> std::size_t
 ESIGEstimation<PointInT, PointNT>::prepareVertices (std::vector<Eigen::Vector3f> &unit_normal,
-                                                    std::vector<bool> &searchable) const
+                                                    std::vector<bool> &searchable, double &extent) const
 {
   // Contiguous per-vertex copies: the unit normal (zero when unusable) and whether the position
   // is finite, as the k-d tree leaves out the others.
@@ -119,6 +119,8 @@ ESIGEstimation<PointInT, PointNT>::prepareVertices (std::vector<Eigen::Vector3f>
   unit_normal.assign (n, Eigen::Vector3f::Zero ());
   searchable.assign (n, false);
   std::size_t finite_points = 0;
+  Eigen::Vector3d low = Eigen::Vector3d::Constant (std::numeric_limits<double>::infinity ());
+  Eigen::Vector3d high = -low;
   for (std::size_t v = 0; v < n; ++v)
   {
     const auto index = (*indices_)[v];
@@ -126,11 +128,15 @@ ESIGEstimation<PointInT, PointNT>::prepareVertices (std::vector<Eigen::Vector3f>
       continue;
     searchable[v] = true;
     ++finite_points;
+    const Eigen::Vector3d position = (*input_)[index].getVector3fMap ().template cast<double> ();
+    low = low.cwiseMin (position);
+    high = high.cwiseMax (position);
     const Eigen::Vector3f normal = (*normals_)[index].getNormalVector3fMap ();
     const float norm = normal.norm ();
     if (std::isfinite (norm) && norm > 0.f)
       unit_normal[v] = normal / norm;
   }
+  extent = finite_points > 0 ? (high - low).norm () : 0.0;
   return finite_points;
 }
 
@@ -273,11 +279,19 @@ ESIGEstimation<PointInT, PointNT>::compute (GeodesicGraph &graph)
     return false;
   std::vector<Eigen::Vector3f> unit_normal;
   std::vector<bool> searchable;
-  const std::size_t finite_points = prepareVertices (unit_normal, searchable);
+  double extent = 0.0;
+  const std::size_t finite_points = prepareVertices (unit_normal, searchable, extent);
   if (k_ < 1 || static_cast<std::size_t> (k_) >= finite_points)
   {
     PCL_ERROR ("[pcl::isomatch::%s::compute] k = %d, but it must be at least 1 and below the %zu finite points.\n",
                getClassName ().c_str (), k_, finite_points);
+    return false;
+  }
+  if (!(extent >= kSmallestSurfaceExtent && extent <= kLargestSurfaceExtent))
+  {
+    PCL_ERROR ("[pcl::isomatch::%s::compute] the finite points' bounding box diagonal is %g units, outside the "
+               "%g to %g that float distances measure; rescale the cloud.\n",
+               getClassName ().c_str (), extent, kSmallestSurfaceExtent, kLargestSurfaceExtent);
     return false;
   }
 

@@ -475,29 +475,26 @@ TEST (ESIGEstimation, RejectsInvalidInput)
 // refused, rather than turned into a graph of wrong or quadratically many edges.
 TEST (ESIGEstimation, RefusesSurfacesFloatDistancesCannotMeasure)
 {
-  for (const float scale : {1e-22f, 0.f, 1e25f})
-  {
+  const auto buildsAt = [] (float scale, GeodesicGraph &graph) {
     const Cloud::Ptr cloud = samplePlane (100, 29);
     for (auto &p : *cloud)
       p.getVector3fMap () *= scale;
     Estimation esig;
     esig.setInputCloud (cloud);
     esig.setInputNormals (cloud);
+    return esig.compute (graph);
+  };
+  for (const float scale : {1e-22f, 0.f, 1e25f})
+  {
     GeodesicGraph graph = GeodesicGraph::fromEdges (1, {}, {});
-    EXPECT_FALSE (esig.compute (graph)) << "scale " << scale;
+    EXPECT_FALSE (buildsAt (scale, graph)) << "scale " << scale;
     EXPECT_EQ (graph.getNumberOfVertices (), 1u) << "scale " << scale;
   }
   // The ends of the range still measure.
   for (const float scale : {1e-14f, 1e14f})
   {
-    const Cloud::Ptr cloud = samplePlane (100, 29);
-    for (auto &p : *cloud)
-      p.getVector3fMap () *= scale;
-    Estimation esig;
-    esig.setInputCloud (cloud);
-    esig.setInputNormals (cloud);
     GeodesicGraph graph;
-    EXPECT_TRUE (esig.compute (graph)) << "scale " << scale;
+    EXPECT_TRUE (buildsAt (scale, graph)) << "scale " << scale;
   }
 }
 

@@ -1,133 +1,16 @@
 #pragma once
 
 #include <pcl_isomatch/geodesic_graph.h>
+#include <pcl_isomatch/indexed_heap.h>
 
 #include <cstddef>
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 namespace pcl
 {
 namespace isomatch
 {
-namespace shortest_path_detail
-{
-/** \brief A 4-ary min-heap of graph vertices keyed by float labels, with decrease-key: each
-  * vertex is queued at most once. Inline, so that the runs' loops inline it.
-  */
-class IndexedHeap
-{
-  public:
-    using Index = GeodesicGraph::Index;
-    struct Entry
-    {
-      float key;
-      Index vertex;
-    };
-
-    explicit IndexedHeap (std::size_t vertices)
-      : entries_ (vertices + kArity, kVacant), position_ (vertices, kNotQueued)
-    {}
-
-    bool
-    empty () const
-    {
-      return size_ == 0;
-    }
-
-    /** \brief Queue \a vertex with \a key, or lower its key to \a key (not above its current). */
-    void
-    insertOrDecrease (Index vertex, float key)
-    {
-      // Whether the vertex is new to the queue is unpredictable, so the slot is chosen by a mask
-      // (GCC turns a plain select here into a branch): a queued vertex's slot is below size_,
-      // kNotQueued is above it.
-      const std::size_t position = position_[vertex];
-      const std::size_t is_new = position >= size_;
-      std::size_t hole = position ^ ((position ^ size_) & (0 - is_new));
-      size_ += is_new;
-      while (hole > 0)
-      {
-        const std::size_t parent = (hole - 1) / kArity;
-        if (entries_[parent].key <= key)
-          break;
-        place (entries_[parent], hole);
-        hole = parent;
-      }
-      place ({key, vertex}, hole);
-    }
-
-    /** \brief Remove and return an entry of smallest key. */
-    Entry
-    popMinimum ()
-    {
-      const Entry top = entries_[0];
-      position_[top.vertex] = kNotQueued;
-      const std::size_t size = --size_;
-      const Entry last = entries_[size];
-      entries_[size] = kVacant;
-      if (size == 0)
-        return top;
-      std::size_t hole = 0;
-      for (;;)
-      {
-        const std::size_t first_child = kArity * hole + 1;
-        if (first_child >= size)
-          break;
-        // Vacant slots past the end hold +inf, so every node has four children to compare. Kept
-        // a loop, GCC selects the smallest without branches; unrolled, it branches.
-        std::size_t smallest = first_child;
-        float smallest_key = entries_[first_child].key;
-#pragma GCC unroll 1
-        for (std::size_t child = first_child + 1; child < first_child + kArity; ++child)
-          if (entries_[child].key < smallest_key)
-          {
-            smallest_key = entries_[child].key;
-            smallest = child;
-          }
-        if (!(smallest_key < last.key))
-          break;
-        place (entries_[smallest], hole);
-        hole = smallest;
-      }
-      place (last, hole);
-      return top;
-    }
-
-    /** \brief Empty the heap. */
-    void
-    clear ()
-    {
-      for (std::size_t slot = 0; slot < size_; ++slot)
-      {
-        position_[entries_[slot].vertex] = kNotQueued;
-        entries_[slot] = kVacant;
-      }
-      size_ = 0;
-    }
-
-  private:
-    static constexpr Index kNotQueued = static_cast<Index> (-1);
-    static constexpr std::size_t kArity = 4;
-    static constexpr Entry kVacant = {std::numeric_limits<float>::infinity (), kNotQueued};
-
-    void
-    place (const Entry &entry, std::size_t slot)
-    {
-      entries_[slot] = entry;
-      position_[entry.vertex] = static_cast<Index> (slot);
-    }
-
-    /** Slots 0 … size_ − 1 hold the heap, the others are kVacant; one slot per vertex, plus
-      * the children of the last, is room enough. */
-    std::vector<Entry> entries_;
-    std::size_t size_ = 0;
-    /** The slot of each vertex in entries_, or kNotQueued. */
-    std::vector<Index> position_;
-};
-} // namespace shortest_path_detail
-
 /** \brief Dijkstra's shortest paths on a GeodesicGraph, with buffers reused from run to run.
   *
   * One object serves any number of runs from different sources on one graph without allocating
@@ -138,8 +21,8 @@ class IndexedHeap
   * minimised over all paths. That value does not depend on the order in which a run settles
   * vertices with equal labels, so every run gives the distances Boost's
   * dijkstra_shortest_paths gives, bit for bit (test_shortest_path_search checks it). The queue
-  * is a 4-ary heap with decrease-key; a vertex's arcs are scanned without branching on each
-  * one, and they are prefetched whenever its label drops.
+  * is an 8-ary heap with decrease-key (shortest_path_detail::IndexedHeap); a vertex's arcs are
+  * scanned without branching on each one, and they are prefetched whenever its label drops.
   */
 class ShortestPathSearch
 {

@@ -99,25 +99,37 @@ selectUsablePoints (const pcl::PointCloud<PointInT> &cloud, const pcl::IndicesCo
   if (order.empty ())
     return "none of the surface's " + std::to_string (points) +
            " points has finite coordinates and a finite, non-zero normal; remove the NaN and infinite points";
-  const auto position = [&] (std::size_t i) {
-    const PointInT &p = cloud[indexAt (i)];
-    return std::make_tuple (p.x, p.y, p.z);
-  };
   // Sorted by position, then by input order: the first of each run of equal positions stays.
-  std::sort (order.begin (), order.end (), [&] (std::size_t a, std::size_t b) {
-    return std::make_tuple (position (a), a) < std::make_tuple (position (b), b);
+  // The keys are copied out first, so the sort moves small records instead of reaching into
+  // the cloud for every comparison.
+  struct PositionKey
+  {
+    float x, y, z;
+    std::size_t point;
+  };
+  std::vector<PositionKey> keys (order.size ());
+  for (std::size_t o = 0; o < order.size (); ++o)
+  {
+    const PointInT &p = cloud[indexAt (order[o])];
+    keys[o] = {p.x, p.y, p.z, order[o]};
+  }
+  const auto samePosition = [] (const PositionKey &a, const PositionKey &b) {
+    return a.x == b.x && a.y == b.y && a.z == b.z;
+  };
+  std::sort (keys.begin (), keys.end (), [] (const PositionKey &a, const PositionKey &b) {
+    return std::tie (a.x, a.y, a.z, a.point) < std::tie (b.x, b.y, b.z, b.point);
   });
   std::vector<bool> keep (points, false);
   Eigen::Vector3d low = Eigen::Vector3d::Constant (std::numeric_limits<double>::infinity ());
   Eigen::Vector3d high = -low;
   std::size_t kept = 0;
-  for (std::size_t o = 0; o < order.size (); ++o)
+  for (std::size_t o = 0; o < keys.size (); ++o)
   {
-    if (o > 0 && position (order[o]) == position (order[o - 1]))
+    if (o > 0 && samePosition (keys[o], keys[o - 1]))
       continue;
-    keep[order[o]] = true;
+    keep[keys[o].point] = true;
     ++kept;
-    const Eigen::Vector3d p = cloud[indexAt (order[o])].getVector3fMap ().template cast<double> ();
+    const Eigen::Vector3d p = Eigen::Vector3f (keys[o].x, keys[o].y, keys[o].z).cast<double> ();
     low = low.cwiseMin (p);
     high = high.cwiseMax (p);
   }

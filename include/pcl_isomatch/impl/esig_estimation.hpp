@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace pcl
@@ -19,21 +20,29 @@ namespace isomatch
 {
 namespace esig_detail
 {
-/** \brief The q-quantile of \a values by linear interpolation between order statistics;
-  * reorders \a values.
+/** \brief The quantiles q_low ≤ q_high of \a values by linear interpolation between order
+  * statistics; reorders \a values.
   */
-inline float
-quantile (std::vector<float> &values, double q)
+inline std::pair<float, float>
+quantiles (std::vector<float> &values, double q_low, double q_high)
 {
-  const double position = q * static_cast<double> (values.size () - 1);
-  const auto below = static_cast<std::size_t> (position);
-  std::nth_element (values.begin (), values.begin () + below, values.end ());
-  const float low = values[below];
-  if (below + 1 == values.size ())
-    return low;
-  // After nth_element everything past `below` is ≥ it, so the next order statistic is their minimum.
-  const float high = *std::min_element (values.begin () + below + 1, values.end ());
-  return low + static_cast<float> (position - static_cast<double> (below)) * (high - low);
+  std::size_t settled = 0;
+  const auto interpolate = [&values, &settled] (double q) {
+    const double position = q * static_cast<double> (values.size () - 1);
+    const auto below = static_cast<std::size_t> (position);
+    // The values before `settled` are no greater than any after it, so a higher quantile's
+    // selection can leave them out.
+    std::nth_element (values.begin () + settled, values.begin () + below, values.end ());
+    settled = below;
+    const float low = values[below];
+    if (below + 1 == values.size ())
+      return low;
+    // After nth_element everything past `below` is ≥ it, so the next order statistic is their minimum.
+    const float high = *std::min_element (values.begin () + below + 1, values.end ());
+    return low + static_cast<float> (position - static_cast<double> (below)) * (high - low);
+  };
+  const float low = interpolate (q_low);
+  return {low, interpolate (q_high)};
 }
 
 /** \brief Tukey's upper fence Q3 + factor·(Q3 − Q1) of the edge lengths; +inf disables it. */
@@ -45,8 +54,7 @@ upperFence (const std::vector<CandidateEdge> &edges, float factor)
   std::vector<float> lengths (edges.size ());
   for (std::size_t e = 0; e < edges.size (); ++e)
     lengths[e] = edges[e].length;
-  const float q1 = quantile (lengths, 0.25);
-  const float q3 = quantile (lengths, 0.75);
+  const auto [q1, q3] = quantiles (lengths, 0.25, 0.75);
   return q3 + factor * (q3 - q1);
 }
 } // namespace esig_detail

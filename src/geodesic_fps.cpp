@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <thread>
 #include <utility>
@@ -88,9 +89,9 @@ GeodesicFPS::computeRows (std::vector<pcl::index_t> &reference_indices, Eigen::M
     return false;
   }
 
-  std::vector<Index> labels;
+  std::vector<Index> labels, order;
   std::vector<std::size_t> sizes;
-  graph_->connectedComponents (labels, sizes);
+  graph_->connectedComponents (labels, sizes, order);
   const auto largest = static_cast<Index> (std::max_element (sizes.begin (), sizes.end ()) - sizes.begin ());
   const std::size_t vertices = graph_->getNumberOfVertices ();
   dropped_vertices_ = vertices - sizes[largest];
@@ -106,8 +107,8 @@ GeodesicFPS::computeRows (std::vector<pcl::index_t> &reference_indices, Eigen::M
 
   // The runs work on the largest component alone, numbered in breadth-first order from its
   // lowest vertex: neighbours then lie close in memory, and the first vertex stays first.
-  const auto lowest = static_cast<Index> (std::find (labels.begin (), labels.end (), largest) - labels.begin ());
-  const std::vector<Index> vertex_of = graph_->breadthFirstOrder (lowest);
+  const auto first = order.begin () + std::accumulate (sizes.begin (), sizes.begin () + largest, std::size_t{0});
+  const std::vector<Index> vertex_of (first, first + static_cast<std::ptrdiff_t> (sizes[largest]));
   const GeodesicGraph component = graph_->inducedSubgraph (vertex_of);
   std::vector<Index> chosen (reference_points_);
   // The rows fill the columns of the component's vertices; no pass over the whole matrix

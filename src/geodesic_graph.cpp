@@ -129,29 +129,37 @@ GeodesicGraph::getEdges (std::vector<Edge> &edges, std::vector<float> &weights) 
 std::size_t
 GeodesicGraph::connectedComponents (std::vector<Index> &labels, std::vector<std::size_t> &sizes) const
 {
+  std::vector<Index> order;
+  return connectedComponents (labels, sizes, order);
+}
+
+std::size_t
+GeodesicGraph::connectedComponents (std::vector<Index> &labels, std::vector<std::size_t> &sizes,
+                                    std::vector<Index> &order) const
+{
   // Breadth-first labelling over the stored adjacency: both directions are stored, so reaching
-  // along arcs is undirected reachability.
+  // along arcs is undirected reachability. Each component's queue stays in `order`.
   const std::size_t n = getNumberOfVertices ();
   labels.assign (n, kUnlisted);
   sizes.clear ();
-  std::vector<Index> queue;
-  queue.reserve (n);
+  order.clear ();
+  order.reserve (n);
   for (Index seed = 0; seed < n; ++seed)
   {
     if (labels[seed] != kUnlisted)
       continue;
     const auto label = static_cast<Index> (sizes.size ());
-    queue.clear ();
-    queue.push_back (seed);
+    const std::size_t first = order.size ();
+    order.push_back (seed);
     labels[seed] = label;
-    for (std::size_t head = 0; head < queue.size (); ++head)
-      for (const Arc *arc = arcsBegin (queue[head]); arc != arcsEnd (queue[head]); ++arc)
+    for (std::size_t head = first; head < order.size (); ++head)
+      for (const Arc *arc = arcsBegin (order[head]); arc != arcsEnd (order[head]); ++arc)
         if (labels[arc->target] == kUnlisted)
         {
           labels[arc->target] = label;
-          queue.push_back (arc->target);
+          order.push_back (arc->target);
         }
-    sizes.push_back (queue.size ());
+    sizes.push_back (order.size () - first);
   }
   return sizes.size ();
 }

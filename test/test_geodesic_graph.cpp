@@ -200,3 +200,24 @@ TEST (GeodesicGraph, BreadthFirstOrderFollowsTheArcs)
   EXPECT_EQ (graph.breadthFirstOrder (3), (std::vector<GeodesicGraph::Index>{3}));
   EXPECT_TRUE (graph.breadthFirstOrder (6).empty ());
 }
+
+TEST (GeodesicGraph, ComponentsListTheirVerticesInBreadthFirstOrder)
+{
+  // Components {0, 3, 5, 6, 7}, {1, 4}, {2}: 0 —— 5, 0 —— 3, 5 —— 7, 3 —— 6, and 4 —— 1.
+  const GeodesicGraph graph =
+      GeodesicGraph::fromEdges (8, {{0, 5}, {4, 1}, {0, 3}, {5, 7}, {3, 6}}, {1.f, 1.f, 1.f, 1.f, 1.f});
+  std::vector<GeodesicGraph::Index> labels, order;
+  std::vector<std::size_t> sizes;
+  ASSERT_EQ (graph.connectedComponents (labels, sizes, order), 3u);
+  EXPECT_EQ (labels, (std::vector<GeodesicGraph::Index>{0, 1, 2, 0, 1, 0, 0, 0}));
+  EXPECT_EQ (sizes, (std::vector<std::size_t>{5, 2, 1}));
+  // Each component as breadthFirstOrder lists it from its smallest vertex, one after another.
+  std::vector<GeodesicGraph::Index> expected;
+  for (const GeodesicGraph::Index smallest : {0u, 1u, 2u})
+  {
+    const auto component = graph.breadthFirstOrder (smallest);
+    expected.insert (expected.end (), component.begin (), component.end ());
+  }
+  EXPECT_EQ (expected, (std::vector<GeodesicGraph::Index>{0, 5, 3, 7, 6, 1, 4, 2}));
+  EXPECT_EQ (order, expected);
+}

@@ -115,6 +115,16 @@ class GeodesicGraph
     std::size_t
     connectedComponents (std::vector<Index> &labels, std::vector<std::size_t> &sizes) const;
 
+    /** \brief Label the connected components, as above, and list their vertices.
+      * \param[out] labels the component of each vertex
+      * \param[out] sizes the number of vertices of each component
+      * \param[out] order every vertex, component after component in label order, each
+      * component as breadthFirstOrder () from its smallest vertex lists it
+      * \return the number of components
+      */
+    std::size_t
+    connectedComponents (std::vector<Index> &labels, std::vector<std::size_t> &sizes, std::vector<Index> &order) const;
+
     /** \brief The vertices reachable from \a seed, in breadth-first order (arcs in stored
       * order), starting with \a seed; empty if \a seed is not a vertex.
       * \param[in] seed the start vertex

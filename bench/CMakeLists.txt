@@ -14,8 +14,11 @@ add_executable(pcl_isomatch_bench
   match_benchmarks.cpp
   process_memory.cpp
   retrieval_benchmark.cpp
+  shortest_path_benchmarks.cpp
   signature_benchmarks.cpp)
 target_link_libraries(pcl_isomatch_bench PRIVATE pcl_isomatch benchmark::benchmark)
+# BM_BoostDijkstra times the tests' own Boost oracle (test/boost_dijkstra_oracle.h) as the peer.
+target_include_directories(pcl_isomatch_bench PRIVATE ${PROJECT_SOURCE_DIR}/test)
 target_compile_definitions(pcl_isomatch_bench PRIVATE
   PCL_ISOMATCH_BENCH_DEFAULT_CACHE="${CMAKE_CURRENT_BINARY_DIR}/signature_cache"
   PCL_ISOMATCH_BENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"

@@ -28,6 +28,15 @@ registerMatchBenchmarks (BenchmarkInputs &inputs);
 void
 registerSignatureBenchmarks (BenchmarkInputs &inputs);
 
+/** \brief Register BM_ShortestPaths (ShortestPathSearch::distancesFrom) and BM_BoostDijkstra
+  * (boost::dijkstra_shortest_paths, the tests' oracle, with a same_bits counter saying whether it
+  * gave our distances): one full run per iteration, from sources cycling over the eSIG of the
+  * 30k-point signature surface, one thread each.
+  * \param[in] inputs the surfaces; must outlive the benchmark run
+  */
+void
+registerShortestPathBenchmarks (BenchmarkInputs &inputs);
+
 /** \brief Register BM_Retrieval: the all-against-all dissimilarity matrix of the data folder's
   * signatures on all cores, with its retrieval scores as counters. Only when a data folder is given.
   * \param[in] inputs the signatures; must outlive the benchmark run

@@ -39,6 +39,7 @@ main (int argc, char **argv)
 
   registerMatchBenchmarks (inputs);
   registerSignatureBenchmarks (inputs);
+  registerShortestPathBenchmarks (inputs);
   if (!registerRetrievalBenchmark (inputs))
     std::fprintf (stderr, "pcl_isomatch_bench: BM_Retrieval skipped: it needs the TOSCA folder "
                           "(--data=DIR or PCL_ISOMATCH_DATA)\n");

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Runs the issue-3 benchmarks on this machine and writes docs/BENCHMARKS.md with its SVG plots:
-# pcl_isomatch_bench (Google Benchmark), SciPy's linear_sum_assignment on the same cost matrices,
-# and the peak memory of a 200k-point signature (/usr/bin/time -v), all in one run.
+# pcl_isomatch_bench (Google Benchmark, with Boost's Dijkstra as a peer), SciPy's
+# linear_sum_assignment on the same cost matrices, and the peak memory of a 200k-point signature
+# (/usr/bin/time -v), all in one run.
 #
 # Usage: bench/run_benchmarks.sh DATA_DIR
 #   DATA_DIR            the TOSCA folder (*.ply); read in place, never copied
@@ -96,6 +97,10 @@ run /usr/bin/python3 "$root/bench/scipy_assignment.py" "$results/costs" "$result
 
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" \
   --benchmark_filter='^BM_Retrieval' --benchmark_out="$results/retrieval.json"
+
+# One shortest-path run, ours against Boost's Dijkstra on the same eSIG.
+run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" \
+  --benchmark_filter='^BM_(ShortestPaths|BoostDijkstra)$' --benchmark_out="$results/shortest_paths.json"
 
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" \
   --benchmark_filter='^BM_Signature/(10000|30000)/|^BM_SignatureReferencePoints/(64|128|256)/' \

@@ -147,6 +147,36 @@ def match_split_note(cases):
             f"{int(match['columns'])} columns the other {seconds(costs)}.", ""]
 
 
+def shortest_path_section(cases, signature):
+    """Ours against Boost's Dijkstra, one full run on the same graph, and what 256 rows would cost."""
+    ours, boost = case_or_none(cases, "BM_ShortestPaths"), case_or_none(cases, "BM_BoostDijkstra")
+    if not ours or not boost:
+        return []
+    rows = [(f"`{name}`", what, seconds(case["real_s"]), seconds(case["cpu_s"]),
+             seconds(256 * case["cpu_s"]), runs_note(case))
+            for name, what, case in [("BM_ShortestPaths", "ShortestPathSearch::distancesFrom (ours)", ours),
+                                     ("BM_BoostDijkstra", "boost::dijkstra_shortest_paths on an adjacency_list", boost)]]
+    lines = [
+        "## Shortest paths against Boost",
+        "",
+        f"One full run per iteration on the eSIG of the 30k-point signature surface, its largest component "
+        f"({ours['vertices']:,.0f} vertices, {ours['edges']:,.0f} edges) in the breadth-first numbering the "
+        "signature's rows use, from 64 sources in turn; one thread each. Boost's run is the tests' oracle "
+        "(test/boost_dijkstra_oracle.h). A signature of N = 256 needs 256 such runs: the '× 256' column is the "
+        "one-core time of that many, the issue's 'plain implementation' at about 4.5 s.",
+        "",
+        table(["Case", "What", "Median", "CPU", "CPU × 256", "Runs"], rows),
+        "",
+        f"Boost / ours: {boost['real_s'] / ours['real_s']:.1f} × wall clock, {boost['cpu_s'] / ours['cpu_s']:.1f} × CPU. "
+        "Same distances bit for bit from all 64 sources: "
+        + ("yes" if boost.get("same_bits") == 1 else "**NO**") + ".",
+    ]
+    if signature:
+        lines[-1] += (f" The whole 30k-point signature (BM_Signature/30000, all cores) took "
+                      f"{seconds(signature['real_s'])}, {seconds(signature['cpu_s'])} CPU.")
+    return lines + [""]
+
+
 def cache_note(cached):
     """How the run got the signatures it matches, which it computes outside the timings."""
     if cached is None:
@@ -335,8 +365,8 @@ def main():
         "# Benchmarks",
         "",
         "This file and the `bench_*.svg` plots beside it are generated: `bench/run_benchmarks.sh DATA_DIR` "
-        "(DATA_DIR = the TOSCA folder) builds Release, runs the Google Benchmark binary `pcl_isomatch_bench`, "
-        "SciPy on the same cost matrices and `/usr/bin/time -v` in one run, then calls "
+        "(DATA_DIR = the TOSCA folder) builds Release, runs the Google Benchmark binary `pcl_isomatch_bench` "
+        "(with Boost's Dijkstra as a peer), SciPy on the same cost matrices and `/usr/bin/time -v` in one run, then calls "
         "`bench/write_benchmarks_md.py`. No number here is typed by hand.",
         "",
         f"Run of {machine.get('date', '?')} on commit {machine.get('commit', '?')} (library sources, src/ and "
@@ -431,6 +461,8 @@ def main():
                    "Optimal total (ours)", "SciPy's total equal"], rows),
             "",
         ]
+
+    out += shortest_path_section(cases, case_or_none(cases, "BM_Signature/30000"))
 
     twice = [case_or_none(cases, n) for n in ("BM_Signature/30000", "BM_SignatureReferencePoints/256")]
     if all(twice):

@@ -1,0 +1,135 @@
+// BM_ShortestPaths and BM_BoostDijkstra: one full shortest-path run on the eSIG of the signature
+// surface, ours (ShortestPathSearch) against Boost's dijkstra_shortest_paths on the same graph.
+#include "benchmark_cases.h"
+#include "boost_dijkstra_oracle.h"
+
+#include <pcl_isomatch/esig_estimation.h>
+#include <pcl_isomatch/shortest_path_search.h>
+#include <pcl_isomatch/signature_pipeline.h>
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cstring>
+#include <memory>
+#include <numeric>
+#include <string>
+#include <vector>
+
+namespace pcl
+{
+namespace isomatch
+{
+namespace bench
+{
+namespace
+{
+constexpr int kSurfacePoints = 30000;
+constexpr GeodesicGraph::Index kSources = 64;
+
+/** The graph the rows of a 30k-point signature run on: the eSIG with the default parameters,
+  * its largest component in breadth-first order (as GeodesicFPS numbers it), and sources spread
+  * over its vertex numbers. Built once, on first use. */
+struct ShortestPathInput
+{
+  GeodesicGraph component;
+  std::vector<GeodesicGraph::Index> sources;
+  std::string error;
+};
+
+const ShortestPathInput &
+shortestPathInput (BenchmarkInputs &inputs)
+{
+  static const std::unique_ptr<ShortestPathInput> input = [&inputs] {
+    auto built = std::make_unique<ShortestPathInput> ();
+    pcl::PointCloud<pcl::PointNormal>::Ptr surface (new pcl::PointCloud<pcl::PointNormal>);
+    if (!inputs.sampleShape (inputs.signatureShape (), kSurfacePoints, *surface, built->error))
+      return built;
+    const SignatureParameters defaults;
+    ESIGEstimation<pcl::PointNormal, pcl::PointNormal> esig;
+    esig.setInputCloud (surface);
+    esig.setInputNormals (surface);
+    esig.setKSearch (defaults.k);
+    esig.setMaxNormalAngle (defaults.max_normal_angle);
+    GeodesicGraph graph;
+    if (!esig.compute (graph))
+    {
+      built->error = "the eSIG of the benchmark surface could not be built";
+      return built;
+    }
+    std::vector<GeodesicGraph::Index> labels, order;
+    std::vector<std::size_t> sizes;
+    graph.connectedComponents (labels, sizes, order);
+    const auto largest = static_cast<std::size_t> (std::max_element (sizes.begin (), sizes.end ()) - sizes.begin ());
+    const auto first = order.begin () + std::accumulate (sizes.begin (), sizes.begin () + largest, std::size_t{0});
+    built->component = graph.inducedSubgraph ({first, first + static_cast<std::ptrdiff_t> (sizes[largest])});
+    const auto vertices = static_cast<GeodesicGraph::Index> (built->component.getNumberOfVertices ());
+    for (GeodesicGraph::Index s = 0; s < kSources; ++s)
+      built->sources.push_back (static_cast<GeodesicGraph::Index> (std::uint64_t{s} * vertices / kSources));
+    return built;
+  }();
+  return *input;
+}
+
+void
+setGraphCounters (benchmark::State &state, const GeodesicGraph &graph)
+{
+  state.counters["vertices"] = static_cast<double> (graph.getNumberOfVertices ());
+  state.counters["edges"] = static_cast<double> (graph.getNumberOfEdges ());
+}
+} // namespace
+
+void
+registerShortestPathBenchmarks (BenchmarkInputs &inputs)
+{
+  benchmark::RegisterBenchmark ("BM_ShortestPaths", [&inputs] (benchmark::State &state) {
+    const ShortestPathInput &input = shortestPathInput (inputs);
+    if (!input.error.empty ())
+    {
+      state.SkipWithError (input.error.c_str ());
+      return;
+    }
+    ShortestPathSearch search (input.component);
+    std::vector<float> distances;
+    std::size_t next = 0;
+    for (auto _ : state)
+    {
+      search.distancesFrom (input.sources[next], distances);
+      benchmark::DoNotOptimize (distances.data ());
+      next = (next + 1) % input.sources.size ();
+    }
+    setGraphCounters (state, input.component);
+  })->Unit (benchmark::kMillisecond);
+
+  benchmark::RegisterBenchmark ("BM_BoostDijkstra", [&inputs] (benchmark::State &state) {
+    const ShortestPathInput &input = shortestPathInput (inputs);
+    if (!input.error.empty ())
+    {
+      state.SkipWithError (input.error.c_str ());
+      return;
+    }
+    const BoostDijkstraOracle boost_dijkstra (input.component);
+    // Outside the timing: both give the same distances, bit for bit, from every source.
+    ShortestPathSearch search (input.component);
+    std::vector<float> ours;
+    bool same_bits = true;
+    for (const GeodesicGraph::Index source : input.sources)
+    {
+      search.distancesFrom (source, ours);
+      const std::vector<float> theirs = boost_dijkstra.distancesFrom (source);
+      same_bits = same_bits && std::memcmp (ours.data (), theirs.data (), ours.size () * sizeof (float)) == 0;
+    }
+    std::size_t next = 0;
+    for (auto _ : state)
+    {
+      const std::vector<float> distances = boost_dijkstra.distancesFrom (input.sources[next]);
+      benchmark::DoNotOptimize (distances.data ());
+      next = (next + 1) % input.sources.size ();
+    }
+    setGraphCounters (state, input.component);
+    state.counters["same_bits"] = same_bits ? 1 : 0;
+  })->Unit (benchmark::kMillisecond);
+}
+} // namespace bench
+} // namespace isomatch
+} // namespace pcl

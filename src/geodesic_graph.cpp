@@ -94,19 +94,25 @@ GeodesicGraph::inducedSubgraph (const std::vector<Index> &vertices) const
   }
   std::vector<Index> offsets (vertices.size () + 1, 0);
   // Room for every arc of the listed vertices, all kept when they form whole components (the
-  // usual case): growing the array instead costs more than the copy itself.
+  // usual case).
   std::size_t degrees = 0;
   for (const Index v : vertices)
     degrees += offsets_[v + 1] - offsets_[v];
-  std::vector<Arc> arcs;
-  arcs.reserve (degrees);
+  std::vector<Arc> arcs (degrees);
+  // Every arc is written, and the next one overwrites it unless its target is listed: no branch
+  // per arc.
+  std::size_t kept = 0;
   for (std::size_t i = 0; i < vertices.size (); ++i)
   {
     for (const Arc *arc = arcsBegin (vertices[i]); arc != arcsEnd (vertices[i]); ++arc)
-      if (renumbered[arc->target] != kUnlisted)
-        arcs.push_back ({renumbered[arc->target], arc->length});
-    offsets[i + 1] = static_cast<Index> (arcs.size ());
+    {
+      const Index target = renumbered[arc->target];
+      arcs[kept] = {target, arc->length};
+      kept += target != kUnlisted;
+    }
+    offsets[i + 1] = static_cast<Index> (kept);
   }
+  arcs.resize (kept);
   return GeodesicGraph (std::move (offsets), std::move (arcs));
 }
 

@@ -148,25 +148,30 @@ GeodesicGraph::connectedComponents (std::vector<Index> &labels, std::vector<std:
   const std::size_t n = getNumberOfVertices ();
   labels.assign (n, kUnlisted);
   sizes.clear ();
-  order.clear ();
-  order.reserve (n);
+  // One spare slot: the last arcs scanned still write past the n-th queued vertex.
+  order.resize (n + 1);
+  std::size_t queued = 0;
   for (Index seed = 0; seed < n; ++seed)
   {
     if (labels[seed] != kUnlisted)
       continue;
     const auto label = static_cast<Index> (sizes.size ());
-    const std::size_t first = order.size ();
-    order.push_back (seed);
+    const std::size_t first = queued;
+    order[queued++] = seed;
     labels[seed] = label;
-    for (std::size_t head = first; head < order.size (); ++head)
+    for (std::size_t head = first; head < queued; ++head)
       for (const Arc *arc = arcsBegin (order[head]); arc != arcsEnd (order[head]); ++arc)
-        if (labels[arc->target] == kUnlisted)
-        {
-          labels[arc->target] = label;
-          order.push_back (arc->target);
-        }
-    sizes.push_back (order.size () - first);
+      {
+        // Without a branch: a neighbour is either new or already in this component, so its
+        // label can be written either way, and the queue advances past new ones only.
+        const bool is_new = labels[arc->target] == kUnlisted;
+        labels[arc->target] = label;
+        order[queued] = arc->target;
+        queued += is_new;
+      }
+    sizes.push_back (queued - first);
   }
+  order.resize (n);
   return sizes.size ();
 }
 

@@ -1,6 +1,7 @@
 #include "sampled_surfaces.h"
 
 #include <pcl_isomatch/esig_estimation.h>
+#include <pcl_isomatch/impl/esig_estimation.hpp>
 
 #include <pcl/search/kdtree.h>
 
@@ -21,6 +22,17 @@ using namespace sampled_surfaces;
 namespace
 {
 using Estimation = ESIGEstimation<pcl::PointNormal, pcl::PointNormal>;
+
+/** The q-quantile of sorted values by linear interpolation between order statistics: the
+  * definition, against which the fence's selection is checked. */
+float
+sortedQuantile (const std::vector<float> &sorted, double q)
+{
+  const double position = q * static_cast<double> (sorted.size () - 1);
+  const auto below = static_cast<std::size_t> (position);
+  const double fraction = position - static_cast<double> (below);
+  return sorted[below] + static_cast<float> (fraction) * (sorted[std::min (below + 1, sorted.size () - 1)] - sorted[below]);
+}
 
 /** An estimator of the surfels' eSIG with default settings. */
 Estimation
@@ -235,13 +247,8 @@ TEST (ESIGEstimation, MatchesBruteForceConstruction)
   for (const auto &c : candidates)
     lengths.push_back (c.second);
   std::sort (lengths.begin (), lengths.end ());
-  const auto quartile = [&] (double q) {
-    const double position = q * static_cast<double> (lengths.size () - 1);
-    const auto below = static_cast<std::size_t> (position);
-    const double fraction = position - static_cast<double> (below);
-    return lengths[below] + static_cast<float> (fraction) * (lengths[std::min (below + 1, lengths.size () - 1)] - lengths[below]);
-  };
-  const float fence = quartile (0.75) + 1.5f * (quartile (0.75) - quartile (0.25));
+  const float q3 = sortedQuantile (lengths, 0.75);
+  const float fence = q3 + 1.5f * (q3 - sortedQuantile (lengths, 0.25));
   EdgeList expected;
   for (const auto &c : candidates)
     if (c.second <= fence)
@@ -268,6 +275,30 @@ TEST (ESIGEstimation, MatchesBruteForceConstruction)
     EXPECT_EQ (sorted[e].first, expected.edges[e]);
     EXPECT_NEAR (sorted[e].second, expected.weights[e], 1e-6f);
   }
+}
+
+TEST (ESIGEstimation, FenceQuartilesAreTheSortedOrderStatistics)
+{
+  // Lengths of every magnitude, with zeros and repeats, so buckets of the selection hold one,
+  // many or all values.
+  std::mt19937 generator (3);
+  for (const std::size_t size : {1u, 2u, 3u, 4u, 5u, 17u, 1000u, 20001u})
+    for (const int repeats : {1, 50})
+    {
+      std::vector<float> values;
+      while (values.size () < size)
+      {
+        const float exponent = static_cast<float> (generator () % 60) - 30.f;
+        const float value = generator () % 11 == 0 ? 0.f : uniform (generator) * std::pow (10.f, exponent);
+        for (int r = 0; r < repeats && values.size () < size; ++r)
+          values.push_back (value);
+      }
+      std::shuffle (values.begin (), values.end (), generator);
+      const auto [q1, q3] = pcl::isomatch::esig_detail::quantiles (values, 0.25, 0.75);
+      std::sort (values.begin (), values.end ());
+      EXPECT_EQ (q1, sortedQuantile (values, 0.25)) << size << " values, repeats " << repeats;
+      EXPECT_EQ (q3, sortedQuantile (values, 0.75)) << size << " values, repeats " << repeats;
+    }
 }
 
 TEST (ESIGEstimation, NormalCheckCutsPerpendicularSheets)

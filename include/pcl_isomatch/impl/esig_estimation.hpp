@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -20,29 +22,48 @@ namespace isomatch
 {
 namespace esig_detail
 {
-/** \brief The quantiles q_low ≤ q_high of \a values by linear interpolation between order
-  * statistics; reorders \a values.
+/** \brief The quantiles q_low ≤ q_high of \a values, which are ≥ 0 and not NaN, by linear
+  * interpolation between order statistics.
+  *
+  * Non-negative floats order as their bit patterns, so the values are first counted by their
+  * top 16 bits; each order statistic is then selected among the few values of its bucket alone.
   */
 inline std::pair<float, float>
-quantiles (std::vector<float> &values, double q_low, double q_high)
+quantiles (const std::vector<float> &values, double q_low, double q_high)
 {
-  std::size_t settled = 0;
-  const auto interpolate = [&values, &settled] (double q) {
+  constexpr int kBucketShift = 16;
+  const auto bucketOf = [] (float value) {
+    std::uint32_t bits;
+    std::memcpy (&bits, &value, sizeof (bits));
+    return bits >> kBucketShift;
+  };
+  // first[b]: how many values lie in the buckets below b.
+  std::vector<std::size_t> first ((std::size_t{1} << (32 - kBucketShift)) + 1, 0);
+  for (const float value : values)
+    ++first[bucketOf (value) + 1];
+  for (std::size_t b = 1; b < first.size (); ++b)
+    first[b] += first[b - 1];
+  std::vector<float> bucket;
+  const auto orderStatistic = [&] (std::size_t k) {
+    const auto b = static_cast<std::uint32_t> (std::upper_bound (first.begin (), first.end (), k) - first.begin () - 1);
+    bucket.clear ();
+    for (const float value : values)
+      if (bucketOf (value) == b)
+        bucket.push_back (value);
+    const auto rank = bucket.begin () + static_cast<std::ptrdiff_t> (k - first[b]);
+    std::nth_element (bucket.begin (), rank, bucket.end ());
+    return *rank;
+  };
+  const auto interpolate = [&] (double q) {
     const double position = q * static_cast<double> (values.size () - 1);
     const auto below = static_cast<std::size_t> (position);
-    // The values before `settled` are no greater than any after it, so a higher quantile's
-    // selection can leave them out.
-    std::nth_element (values.begin () + settled, values.begin () + below, values.end ());
-    settled = below;
-    const float low = values[below];
+    const float low = orderStatistic (below);
     if (below + 1 == values.size ())
       return low;
-    // After nth_element everything past `below` is ≥ it, so the next order statistic is their minimum.
-    const float high = *std::min_element (values.begin () + below + 1, values.end ());
+    const float high = orderStatistic (below + 1);
     return low + static_cast<float> (position - static_cast<double> (below)) * (high - low);
   };
-  const float low = interpolate (q_low);
-  return {low, interpolate (q_high)};
+  return {interpolate (q_low), interpolate (q_high)};
 }
 
 /** \brief Tukey's upper fence Q3 + factor·(Q3 − Q1) of the edge lengths; +inf disables it. */

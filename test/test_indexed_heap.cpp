@@ -100,17 +100,36 @@ TEST (IndexedHeap, ClearEmptiesItForReuse)
   IndexedHeap heap (100);
   for (Index v = 0; v < 100; ++v)
     heap.insertOrDecrease (v, static_cast<float> (100 - v));
-  heap.popMinimum ();
+  // 99 leaves and 98 moves up to the root, slot 0.
+  ASSERT_EQ (heap.popMinimum ().vertex, 99u);
   heap.clear ();
   EXPECT_TRUE (heap.empty ());
   EXPECT_EQ (heap.size (), 0u);
-  // Vertices queued before the clear are new again: inserting them must not reuse old slots.
+  // Vertices queued before the clear are new again: had 98 kept slot 0, inserting it after 50
+  // would take it for queued and overwrite 50.
   heap.insertOrDecrease (50, 3.f);
-  heap.insertOrDecrease (10, 2.f);
-  heap.insertOrDecrease (99, 1.f);
+  heap.insertOrDecrease (98, 2.f);
+  heap.insertOrDecrease (10, 1.f);
   EXPECT_EQ (heap.size (), 3u);
-  EXPECT_EQ (heap.popMinimum ().vertex, 99u);
   EXPECT_EQ (heap.popMinimum ().vertex, 10u);
+  EXPECT_EQ (heap.popMinimum ().vertex, 98u);
   EXPECT_EQ (heap.popMinimum ().vertex, 50u);
   EXPECT_TRUE (heap.empty ());
+}
+
+TEST (IndexedHeap, ACopyWorksOnItsOwn)
+{
+  // The copy's key storage lies elsewhere, and may be aligned differently.
+  IndexedHeap heap (37);
+  for (Index v = 0; v < 37; ++v)
+    heap.insertOrDecrease (v, static_cast<float> ((v * 7) % 37));
+  IndexedHeap copy = heap;
+  heap.clear ();
+  std::vector<float> popped;
+  while (!copy.empty ())
+    popped.push_back (copy.popMinimum ().key);
+  std::vector<float> expected (37);
+  for (Index v = 0; v < 37; ++v)
+    expected[v] = static_cast<float> (v);
+  EXPECT_EQ (popped, expected);
 }

@@ -23,35 +23,36 @@ namespace shortest_path_detail
   * Keys and vertices are kept in separate arrays, and the keys are placed so that the eight
   * children of a node fill one aligned 32-byte group: a sift-down step reads one cache line of
   * keys and picks the smallest with a few vector instructions. Vacant slots hold +inf, so every
-  * node has eight children to compare. Among equal keys the order of removal is unspecified.
+  * node has eight children to compare. Keys must not be NaN; among equal keys the order of
+  * removal is unspecified.
   */
 class IndexedHeap
 {
   public:
     using Index = GeodesicGraph::Index;
+    /** \brief A queued vertex and its key. */
     struct Entry
     {
       float key;
       Index vertex;
     };
 
-    /** \brief An empty heap for vertices 0 … \a vertices − 1. */
+    /** \brief An empty heap.
+      * \param[in] vertices the vertices that can be queued are 0 … vertices − 1
+      */
     explicit IndexedHeap (std::size_t vertices)
       : key_storage_ (vertices + 3 * kArity, kVacantKey)
-      , vertices_ (vertices + 2 * kArity, kNotQueued)
+      , vertices_ (vertices + kArity - 1, kNotQueued)
       , position_ (vertices, kNotQueued)
     {
-      // Slot s lives at keys_[s + kArity − 1]; children groups start at multiples of kArity,
-      // which must fall on kGroupBytes boundaries.
-      const auto address = reinterpret_cast<std::uintptr_t> (key_storage_.data ());
-      const std::size_t misalignment = (address + kArity * sizeof (float)) % kGroupBytes;
-      keys_ = key_storage_.data () + (misalignment == 0 ? 0 : (kGroupBytes - misalignment) / sizeof (float));
+      // Slot s lives at key_storage_[key_offset_ + s + kArity − 1], so the children of slot h,
+      // kArity·h + 1 … kArity·h + kArity, start kArity·(h + 1) past key_offset_: aligned groups
+      // once the offset aligns the storage.
+      const auto misalignment = reinterpret_cast<std::uintptr_t> (key_storage_.data ()) % kGroupBytes;
+      key_offset_ = misalignment == 0 ? 0 : (kGroupBytes - misalignment) / sizeof (float);
     }
 
-    IndexedHeap (const IndexedHeap &) = delete;
-    IndexedHeap &
-    operator= (const IndexedHeap &) = delete;
-
+    /** \brief Whether no vertex is queued. */
     bool
     empty () const
     {
@@ -138,7 +139,7 @@ class IndexedHeap
     float &
     keyAt (std::size_t slot)
     {
-      return keys_[slot + kArity - 1];
+      return key_storage_[key_offset_ + slot + kArity - 1];
     }
 
     Index &
@@ -155,37 +156,38 @@ class IndexedHeap
       position_[vertex] = static_cast<Index> (slot);
     }
 
-    /** \brief The position (0 … 7) of a smallest of the eight aligned keys at \a group, and
-      * its value in \a smallest_key. */
+    /** \brief The position (0 … 7) of a smallest of the eight keys at \a group, and its
+      * value in \a smallest_key. */
     static std::size_t
     smallestOfGroup (const float *group, float &smallest_key)
     {
+      std::size_t smallest = 0;
 #if defined(__GNUC__) && defined(__SSE__)
       // Lane-wise minima, then the lanes that hold the minimum: no branch, no chain of eight.
-      const __m128 low = _mm_load_ps (group), high = _mm_load_ps (group + 4);
+      // Unaligned loads, which cost nothing extra on aligned groups, keep a copied heap valid.
+      const __m128 low = _mm_loadu_ps (group), high = _mm_loadu_ps (group + 4);
       __m128 minimum = _mm_min_ps (low, high);
       minimum = _mm_min_ps (minimum, _mm_shuffle_ps (minimum, minimum, _MM_SHUFFLE (2, 3, 0, 1)));
       minimum = _mm_min_ps (minimum, _mm_shuffle_ps (minimum, minimum, _MM_SHUFFLE (1, 0, 3, 2)));
       const int holders = _mm_movemask_ps (_mm_cmpeq_ps (low, minimum)) |
                           (_mm_movemask_ps (_mm_cmpeq_ps (high, minimum)) << 4);
-      smallest_key = _mm_cvtss_f32 (minimum);
-      return static_cast<std::size_t> (__builtin_ctz (static_cast<unsigned> (holders)));
+      smallest = static_cast<std::size_t> (__builtin_ctz (static_cast<unsigned> (holders)));
 #else
-      std::size_t smallest = 0;
       for (std::size_t child = 1; child < kArity; ++child)
         if (group[child] < group[smallest])
           smallest = child;
+#endif
       smallest_key = group[smallest];
       return smallest;
-#endif
     }
 
-    /** Room for every vertex plus the padding that aligns keys_ and the children of the last
-      * slot; slots 0 … size_ − 1 hold the heap, the others kVacantKey. */
+    /** Room for every vertex, plus up to kArity − 1 keys of alignment shift, the kArity − 1
+      * keys before slot 0 and the children group past the last slot; slots 0 … size_ − 1 hold
+      * the heap, the others kVacantKey. */
     std::vector<float> key_storage_;
-    float *keys_ = nullptr;
+    std::size_t key_offset_ = 0;
     std::size_t size_ = 0;
-    /** The vertex of each slot, at the same offset as keys_. */
+    /** The vertex of each slot, from index kArity − 1 on. */
     std::vector<Index> vertices_;
     /** The slot of each vertex, or kNotQueued. */
     std::vector<Index> position_;

@@ -279,8 +279,8 @@ TEST (ESIGEstimation, MatchesBruteForceConstruction)
 
 TEST (ESIGEstimation, FenceQuartilesAreTheSortedOrderStatistics)
 {
-  // Lengths of every magnitude, with zeros and repeats, so buckets of the selection hold one,
-  // many or all values.
+  // Lengths of every magnitude, with zeros of both signs and repeats, so buckets of the
+  // selection hold one, many or all values.
   std::mt19937 generator (3);
   for (const std::size_t size : {1u, 2u, 3u, 4u, 5u, 17u, 1000u, 20001u})
     for (const int repeats : {1, 50})
@@ -289,7 +289,8 @@ TEST (ESIGEstimation, FenceQuartilesAreTheSortedOrderStatistics)
       while (values.size () < size)
       {
         const float exponent = static_cast<float> (generator () % 60) - 30.f;
-        const float value = generator () % 11 == 0 ? 0.f : uniform (generator) * std::pow (10.f, exponent);
+        const float zero = generator () % 2 == 0 ? 0.f : -0.f;
+        const float value = generator () % 11 == 0 ? zero : uniform (generator) * std::pow (10.f, exponent);
         for (int r = 0; r < repeats && values.size () < size; ++r)
           values.push_back (value);
       }

@@ -25,16 +25,19 @@ namespace esig_detail
 /** \brief The quantiles q_low ≤ q_high of \a values, which are ≥ 0 and not NaN, by linear
   * interpolation between order statistics.
   *
-  * Non-negative floats order as their bit patterns, so the values are first counted by their
-  * top 16 bits; each order statistic is then selected among the few values of its bucket alone.
+  * Non-negative floats order as their bit patterns (−0 counted as +0), so the values are first
+  * counted by their top 16 bits; each order statistic is then selected among the few values of
+  * its bucket alone.
   */
 inline std::pair<float, float>
 quantiles (const std::vector<float> &values, double q_low, double q_high)
 {
   constexpr int kBucketShift = 16;
   const auto bucketOf = [] (float value) {
+    // + 0 turns −0 into +0, whose bits order with the positive values.
+    const float positive = value + 0.f;
     std::uint32_t bits;
-    std::memcpy (&bits, &value, sizeof (bits));
+    std::memcpy (&bits, &positive, sizeof (bits));
     return bits >> kBucketShift;
   };
   // first[b]: how many values lie in the buckets below b.

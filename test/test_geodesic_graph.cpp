@@ -220,4 +220,11 @@ TEST (GeodesicGraph, ComponentsListTheirVerticesInBreadthFirstOrder)
   }
   EXPECT_EQ (expected, (std::vector<GeodesicGraph::Index>{0, 5, 3, 7, 6, 1, 4, 2}));
   EXPECT_EQ (order, expected);
+
+  // The last component has arcs, so its last scans look at vertices already queued after the
+  // n-th one (a sanitized build checks they stay in bounds).
+  const GeodesicGraph pairs = GeodesicGraph::fromEdges (4, {{2, 3}, {0, 1}}, {1.f, 1.f});
+  ASSERT_EQ (pairs.connectedComponents (labels, sizes, order), 2u);
+  EXPECT_EQ (order, (std::vector<GeodesicGraph::Index>{0, 1, 2, 3}));
+  EXPECT_EQ (sizes, (std::vector<std::size_t>{2, 2}));
 }

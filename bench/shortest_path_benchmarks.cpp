@@ -10,6 +10,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
 #include <memory>
 #include <numeric>
@@ -67,15 +68,17 @@ shortestPathInput (BenchmarkInputs &inputs)
     for (GeodesicGraph::Index s = 0; s < kSources; ++s)
       built->sources.push_back (static_cast<GeodesicGraph::Index> (std::uint64_t{s} * vertices / kSources));
     return built;
-  }();
+  } ();
   return *input;
 }
 
 void
-setGraphCounters (benchmark::State &state, const GeodesicGraph &graph)
+setInputCounters (benchmark::State &state, const ShortestPathInput &input)
 {
-  state.counters["vertices"] = static_cast<double> (graph.getNumberOfVertices ());
-  state.counters["edges"] = static_cast<double> (graph.getNumberOfEdges ());
+  state.counters["surface_points"] = kSurfacePoints;
+  state.counters["vertices"] = static_cast<double> (input.component.getNumberOfVertices ());
+  state.counters["edges"] = static_cast<double> (input.component.getNumberOfEdges ());
+  state.counters["sources"] = static_cast<double> (input.sources.size ());
 }
 } // namespace
 
@@ -91,14 +94,15 @@ registerShortestPathBenchmarks (BenchmarkInputs &inputs)
     }
     ShortestPathSearch search (input.component);
     std::vector<float> distances;
-    std::size_t next = 0;
+    // Each repetition goes on from the source the last one stopped at.
+    static std::size_t next = 0;
     for (auto _ : state)
     {
       search.distancesFrom (input.sources[next], distances);
       benchmark::DoNotOptimize (distances.data ());
       next = (next + 1) % input.sources.size ();
     }
-    setGraphCounters (state, input.component);
+    setInputCounters (state, input);
   })->Unit (benchmark::kMillisecond);
 
   benchmark::RegisterBenchmark ("BM_BoostDijkstra", [&inputs] (benchmark::State &state) {
@@ -119,14 +123,15 @@ registerShortestPathBenchmarks (BenchmarkInputs &inputs)
       const std::vector<float> theirs = boost_dijkstra.distancesFrom (source);
       same_bits = same_bits && std::memcmp (ours.data (), theirs.data (), ours.size () * sizeof (float)) == 0;
     }
-    std::size_t next = 0;
+    static std::size_t next = 0;
     for (auto _ : state)
     {
+      // Boost's own use: each call allocates its distance, colour and queue maps.
       const std::vector<float> distances = boost_dijkstra.distancesFrom (input.sources[next]);
       benchmark::DoNotOptimize (distances.data ());
       next = (next + 1) % input.sources.size ();
     }
-    setGraphCounters (state, input.component);
+    setInputCounters (state, input);
     state.counters["same_bits"] = same_bits ? 1 : 0;
   })->Unit (benchmark::kMillisecond);
 }

@@ -148,32 +148,35 @@ def match_split_note(cases):
 
 
 def shortest_path_section(cases, signature):
-    """Ours against Boost's Dijkstra, one full run on the same graph, and what 256 rows would cost."""
+    """Ours against Boost's Dijkstra, one full run on the same graph, and what N = 256 rows would cost."""
     ours, boost = case_or_none(cases, "BM_ShortestPaths"), case_or_none(cases, "BM_BoostDijkstra")
     if not ours or not boost:
         return []
     rows = [(f"`{name}`", what, seconds(case["real_s"]), seconds(case["cpu_s"]),
              seconds(256 * case["cpu_s"]), runs_note(case))
-            for name, what, case in [("BM_ShortestPaths", "ShortestPathSearch::distancesFrom (ours)", ours),
-                                     ("BM_BoostDijkstra", "boost::dijkstra_shortest_paths on an adjacency_list", boost)]]
+            for name, what, case in [
+                ("BM_ShortestPaths", "ShortestPathSearch::distancesFrom (ours), buffers kept from run to run", ours),
+                ("BM_BoostDijkstra", "boost::dijkstra_shortest_paths on an adjacency_list, maps allocated by each "
+                                     "call (the tests' oracle, test/boost_dijkstra_oracle.h)", boost)]]
     lines = [
         "## Shortest paths against Boost",
         "",
-        f"One full run per iteration on the eSIG of the 30k-point signature surface, its largest component "
-        f"({ours['vertices']:,.0f} vertices, {ours['edges']:,.0f} edges) in the breadth-first numbering the "
-        "signature's rows use, from 64 sources in turn; one thread each. Boost's run is the tests' oracle "
-        "(test/boost_dijkstra_oracle.h). A signature of N = 256 needs 256 such runs: the '× 256' column is the "
-        "one-core time of that many, the issue's 'plain implementation' at about 4.5 s.",
+        f"One full run per iteration on the eSIG of the {ours['surface_points']:,.0f}-point signature surface, "
+        f"its largest component ({ours['vertices']:,.0f} vertices, {ours['edges']:,.0f} edges) in the "
+        f"breadth-first numbering the signature's rows use, from {ours['sources']:.0f} sources in turn (each "
+        "repetition goes on where the last stopped); one thread each. A signature of N = 256 needs 256 such "
+        "runs: the 'CPU × 256' column is the one-core time of that many, the cost of a plain implementation "
+        "that runs one Dijkstra per reference point.",
         "",
         table(["Case", "What", "Median", "CPU", "CPU × 256", "Runs"], rows),
         "",
         f"Boost / ours: {boost['real_s'] / ours['real_s']:.1f} × wall clock, {boost['cpu_s'] / ours['cpu_s']:.1f} × CPU. "
-        "Same distances bit for bit from all 64 sources: "
+        f"Same distances bit for bit from all {boost['sources']:.0f} sources: "
         + ("yes" if boost.get("same_bits") == 1 else "**NO**") + ".",
     ]
     if signature:
-        lines[-1] += (f" The whole 30k-point signature (BM_Signature/30000, all cores) took "
-                      f"{seconds(signature['real_s'])}, {seconds(signature['cpu_s'])} CPU.")
+        lines[-1] += (f" The whole {ours['surface_points']:,.0f}-point signature (BM_Signature/30000, all cores) "
+                      f"took {seconds(signature['real_s'])}, {seconds(signature['cpu_s'])} CPU.")
     return lines + [""]
 
 

@@ -88,31 +88,26 @@ selectUsablePoints (const pcl::PointCloud<PointInT> &cloud, const pcl::IndicesCo
   const auto indexAt = [&] (std::size_t i) {
     return indices ? (*indices)[i] : static_cast<pcl::index_t> (i);
   };
-  std::vector<std::size_t> order;
-  order.reserve (points);
-  for (std::size_t i = 0; i < points; ++i)
-  {
-    const float normal_length = normals[indexAt (i)].getNormalVector3fMap ().norm ();
-    if (pcl::isFinite (cloud[indexAt (i)]) && std::isfinite (normal_length) && normal_length > 0.f)
-      order.push_back (i);
-  }
-  if (order.empty ())
-    return "none of the surface's " + std::to_string (points) +
-           " points has finite coordinates and a finite, non-zero normal; remove the NaN and infinite points";
-  // Sorted by position, then by input order: the first of each run of equal positions stays.
-  // The keys are copied out first, so the sort moves small records instead of reaching into
-  // the cloud for every comparison.
+  // The usable points' positions, copied out so that the sort below moves small records
+  // instead of reaching into the cloud for every comparison.
   struct PositionKey
   {
     float x, y, z;
     std::size_t point;
   };
-  std::vector<PositionKey> keys (order.size ());
-  for (std::size_t o = 0; o < order.size (); ++o)
+  std::vector<PositionKey> keys;
+  keys.reserve (points);
+  for (std::size_t i = 0; i < points; ++i)
   {
-    const PointInT &p = cloud[indexAt (order[o])];
-    keys[o] = {p.x, p.y, p.z, order[o]};
+    const PointInT &p = cloud[indexAt (i)];
+    const float normal_length = normals[indexAt (i)].getNormalVector3fMap ().norm ();
+    if (pcl::isFinite (p) && std::isfinite (normal_length) && normal_length > 0.f)
+      keys.push_back ({p.x, p.y, p.z, i});
   }
+  if (keys.empty ())
+    return "none of the surface's " + std::to_string (points) +
+           " points has finite coordinates and a finite, non-zero normal; remove the NaN and infinite points";
+  // Sorted by position, then by input order: the first of each run of equal positions stays.
   const auto samePosition = [] (const PositionKey &a, const PositionKey &b) {
     return a.x == b.x && a.y == b.y && a.z == b.z;
   };
@@ -134,7 +129,7 @@ selectUsablePoints (const pcl::PointCloud<PointInT> &cloud, const pcl::IndicesCo
     high = high.cwiseMax (p);
   }
   if (kept == 1)
-    return "all " + std::to_string (order.size ()) +
+    return "all " + std::to_string (keys.size ()) +
            " usable points of the surface coincide, so it has no shape; give a surface with extent";
   const double extent = (high - low).norm ();
   if (extent < kSmallestSurfaceExtent || extent > kLargestSurfaceExtent)

@@ -9,11 +9,9 @@
 
 #include <benchmark/benchmark.h>
 
-#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <memory>
-#include <numeric>
 #include <string>
 #include <vector>
 
@@ -58,12 +56,10 @@ shortestPathInput (BenchmarkInputs &inputs)
       built->error = "the eSIG of the benchmark surface could not be built";
       return built;
     }
-    std::vector<GeodesicGraph::Index> labels, order;
+    std::vector<GeodesicGraph::Index> labels, largest;
     std::vector<std::size_t> sizes;
-    graph.connectedComponents (labels, sizes, order);
-    const auto largest = static_cast<std::size_t> (std::max_element (sizes.begin (), sizes.end ()) - sizes.begin ());
-    const auto first = order.begin () + std::accumulate (sizes.begin (), sizes.begin () + largest, std::size_t{0});
-    built->component = graph.inducedSubgraph ({first, first + static_cast<std::ptrdiff_t> (sizes[largest])});
+    graph.largestComponent (labels, sizes, largest);
+    built->component = graph.inducedSubgraph (largest);
     const auto vertices = static_cast<GeodesicGraph::Index> (built->component.getNumberOfVertices ());
     for (GeodesicGraph::Index s = 0; s < kSources; ++s)
       built->sources.push_back (static_cast<GeodesicGraph::Index> (std::uint64_t{s} * vertices / kSources));

@@ -7,7 +7,6 @@
 #include <atomic>
 #include <cstdint>
 #include <limits>
-#include <numeric>
 #include <random>
 #include <thread>
 #include <utility>
@@ -89,10 +88,11 @@ GeodesicFPS::computeRows (std::vector<pcl::index_t> &reference_indices, Eigen::M
     return false;
   }
 
-  std::vector<Index> labels, order;
+  // The runs work on the largest component alone, numbered in breadth-first order from its
+  // lowest vertex: neighbours then lie close in memory, and the first vertex stays first.
+  std::vector<Index> labels, vertex_of;
   std::vector<std::size_t> sizes;
-  graph_->connectedComponents (labels, sizes, order);
-  const auto largest = static_cast<Index> (std::max_element (sizes.begin (), sizes.end ()) - sizes.begin ());
+  const Index largest = graph_->largestComponent (labels, sizes, vertex_of);
   const std::size_t vertices = graph_->getNumberOfVertices ();
   dropped_vertices_ = vertices - sizes[largest];
   if (sizes[largest] < static_cast<std::size_t> (reference_points_))
@@ -105,10 +105,6 @@ GeodesicFPS::computeRows (std::vector<pcl::index_t> &reference_indices, Eigen::M
     PCL_WARN ("[pcl::isomatch::GeodesicFPS::compute] the graph has %zu connected components; sampling the largest (%zu vertices) and dropping %zu vertices.\n",
               sizes.size (), sizes[largest], dropped_vertices_);
 
-  // The runs work on the largest component alone, numbered in breadth-first order from its
-  // lowest vertex: neighbours then lie close in memory, and the first vertex stays first.
-  const auto first = order.begin () + std::accumulate (sizes.begin (), sizes.begin () + largest, std::size_t{0});
-  const std::vector<Index> vertex_of (first, first + static_cast<std::ptrdiff_t> (sizes[largest]));
   const GeodesicGraph component = graph_->inducedSubgraph (vertex_of);
   std::vector<Index> chosen (reference_points_);
   // The rows fill the columns of the component's vertices; no pass over the whole matrix

@@ -3,8 +3,10 @@
 
 #include <pcl/console/print.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace pcl
 {
@@ -173,6 +175,21 @@ GeodesicGraph::connectedComponents (std::vector<Index> &labels, std::vector<std:
   }
   order.resize (n);
   return sizes.size ();
+}
+
+GeodesicGraph::Index
+GeodesicGraph::largestComponent (std::vector<Index> &labels, std::vector<std::size_t> &sizes,
+                                 std::vector<Index> &vertices) const
+{
+  connectedComponents (labels, sizes, vertices);
+  if (sizes.empty ())
+    return 0;
+  const auto largest = static_cast<std::size_t> (std::max_element (sizes.begin (), sizes.end ()) - sizes.begin ());
+  // The components lie one after another in the order: keep the largest one's stretch.
+  const std::size_t first = std::accumulate (sizes.begin (), sizes.begin () + largest, std::size_t{0});
+  vertices.erase (vertices.begin () + first + sizes[largest], vertices.end ());
+  vertices.erase (vertices.begin (), vertices.begin () + first);
+  return static_cast<Index> (largest);
 }
 
 std::vector<GeodesicGraph::Index>

@@ -201,6 +201,26 @@ TEST (GeodesicGraph, BreadthFirstOrderFollowsTheArcs)
   EXPECT_TRUE (graph.breadthFirstOrder (6).empty ());
 }
 
+TEST (GeodesicGraph, LargestComponentInBreadthFirstOrder)
+{
+  std::vector<GeodesicGraph::Index> labels, vertices;
+  std::vector<std::size_t> sizes;
+  // {0}, then {1, 2, 3, 4} (1 —— 4, 1 —— 2, 4 —— 3), then {5, 6}: the largest is not the first.
+  const GeodesicGraph graph = GeodesicGraph::fromEdges (7, {{1, 4}, {5, 6}, {1, 2}, {4, 3}}, {1.f, 1.f, 1.f, 1.f});
+  EXPECT_EQ (graph.largestComponent (labels, sizes, vertices), 1u);
+  EXPECT_EQ (vertices, graph.breadthFirstOrder (1));
+  EXPECT_EQ (vertices, (std::vector<GeodesicGraph::Index>{1, 4, 2, 3}));
+  EXPECT_EQ (sizes, (std::vector<std::size_t>{1, 4, 2}));
+  EXPECT_EQ (labels, (std::vector<GeodesicGraph::Index>{0, 1, 1, 1, 1, 2, 2}));
+  // Ties go to the component holding the lowest vertex.
+  const GeodesicGraph pairs = GeodesicGraph::fromEdges (4, {{2, 3}, {1, 0}}, {1.f, 1.f});
+  EXPECT_EQ (pairs.largestComponent (labels, sizes, vertices), 0u);
+  EXPECT_EQ (vertices, (std::vector<GeodesicGraph::Index>{0, 1}));
+  EXPECT_EQ (GeodesicGraph ().largestComponent (labels, sizes, vertices), 0u);
+  EXPECT_TRUE (vertices.empty ());
+  EXPECT_TRUE (sizes.empty ());
+}
+
 TEST (GeodesicGraph, ComponentsListTheirVerticesInBreadthFirstOrder)
 {
   // Components {0, 3, 5, 6, 7}, {1, 4}, {2}: 0 —— 5, 0 —— 3, 5 —— 7, 3 —— 6, and 4 —— 1.

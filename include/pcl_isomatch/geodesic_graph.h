@@ -125,6 +125,16 @@ class GeodesicGraph
     std::size_t
     connectedComponents (std::vector<Index> &labels, std::vector<std::size_t> &sizes, std::vector<Index> &order) const;
 
+    /** \brief The largest connected component (ties: the one holding the lowest vertex).
+      * \param[out] labels the component of each vertex, as connectedComponents () numbers them
+      * \param[out] sizes the number of vertices of each component
+      * \param[out] vertices the largest component's vertices, as breadthFirstOrder () from its
+      * lowest vertex lists them
+      * \return the label of that component; 0, with all outputs empty, for a graph without vertices
+      */
+    Index
+    largestComponent (std::vector<Index> &labels, std::vector<std::size_t> &sizes, std::vector<Index> &vertices) const;
+
     /** \brief The vertices reachable from \a seed, in breadth-first order (arcs in stored
       * order), starting with \a seed; empty if \a seed is not a vertex.
       * \param[in] seed the start vertex

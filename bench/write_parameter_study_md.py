@@ -85,7 +85,7 @@ def main():
         "folders of the `pcl_isomatch_retrieval` runs the script lists under *Commands*, method `fps` (Our method "
         "FPS). Measures in percent as in docs/RESULTS.md: NN, first tier (FT = the paper's RP), second tier (ST = "
         "BEP), P50, P100. `describe s` is the descriptor time summed over the shapes (0 when the run found them in "
-        "its cache), `matrix s` the wall-clock time of the all-against-all matrix.",
+        "its cache; a method built on the signature of one run before it counts only its own part), `matrix s` the wall-clock time of the all-against-all matrix.",
         "",
         f"Library sources hash {library} (`git ls-files -z src include | xargs -0 cat | sha1sum`, first 12 digits; "
         f"report written at commit {commit}); machine {platform.machine()}, "

@@ -42,7 +42,8 @@ def protocol_section(results, docs, protocol, title):
         out.append(f"| {TITLES.get(r['method'], r['method'])} | {r['NN']} | {r['FT']} | {r['ST']} | {r['P50']} | "
                    f"{r['P100']} | {float(t.get('describe_seconds', 0)):.1f} | {float(t.get('matrix_seconds', 0)):.2f} |")
     out += ["", "`describe s` is the time spent computing descriptors in this run, summed over shapes "
-            "(0 where they came from the cache); `matrix s` the all-against-all matrix on all cores.", ""]
+            "(0 where they came from the cache; a method built on the signature of one listed before it, as fps on "
+            "fps_area's, counts only its own part); `matrix s` the all-against-all matrix on all cores.", ""]
     for name in ("fps_area", "fps"):
         image = folder / f"dissimilarity_{name}.png"
         if image.exists():

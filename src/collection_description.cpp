@@ -88,7 +88,7 @@ describeCollection (const std::vector<CollectionEntry> &entries,
         SurfaceLoadingReport loading;
         if (!loadSurface (entry.path, per_shape.surface, *points, shape_error, &loading))
           break;
-        surface = {points, loading.mesh_area};
+        surface = {points, loading.mesh_area, std::make_shared<ComputedSignatures> ()};
       }
       if (!methods[m]->describe (surface, descriptor, shape_error))
       {

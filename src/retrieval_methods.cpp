@@ -64,6 +64,27 @@ logSizeDifference (double area_1, double area_2)
   return 0.5 * std::abs (std::log (area_1) - std::log (area_2));
 }
 
+// The signature of \a surface under \a parameters: taken from surface.computed when an earlier
+// method left it there, else computed (and left there for the next).
+bool
+sharedSignature (const ShapeSurface &surface, const SignatureParameters &parameters, SignatureResult &result,
+                 std::string &error)
+{
+  if (!surface.computed)
+    return computeSignature (surface.points, parameters, result, error);
+  const std::string key = describeSignatureParameters (parameters);
+  const auto found = surface.computed->find (key);
+  if (found != surface.computed->end ())
+  {
+    result = found->second;
+    return true;
+  }
+  if (!computeSignature (surface.points, parameters, result, error))
+    return false;
+  surface.computed->emplace (key, result);
+  return true;
+}
+
 // The settings of methods that use only the GDM of the reference points: the same graph and
 // points as our method, without the histograms of distances to the whole surface (which would
 // cost a full distance row per reference point) or their extras.
@@ -107,7 +128,7 @@ public:
   describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
   {
     SignatureResult result;
-    if (!computeSignature (surface.points, parameters_, result, error))
+    if (!sharedSignature (surface, parameters_, result, error))
       return false;
     double area = 0.0;
     if (area_weight_ > 0.0 && !describeArea (surface, area, error))
@@ -238,7 +259,7 @@ public:
   describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
   {
     SignatureResult result;
-    if (!computeSignature (surface.points, parameters_, result, error))
+    if (!sharedSignature (surface, parameters_, result, error))
       return false;
     descriptor = from_gdm_ (result.gdm, kGlobalHistogramBins);
     return true;
@@ -302,7 +323,7 @@ public:
   describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
   {
     SignatureResult result;
-    if (!computeSignature (surface.points, parameters_, result, error))
+    if (!sharedSignature (surface, parameters_, result, error))
       return false;
     const float diameter = result.gdm.maxCoeff ();
     if (!(diameter > 0.f))

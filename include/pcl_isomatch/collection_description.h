@@ -16,7 +16,9 @@ namespace isomatch
 struct CollectionDescriptors
 {
   std::vector<std::vector<SignatureMatrix>> descriptors; ///< [method][shape]
-  std::vector<double> describe_seconds;                  ///< per method, summed over shapes computed
+  /** Per method, summed over the shapes it computed; a method that took a signature an earlier
+    * one computed for the shape (ShapeSurface::computed) counts only its own part. */
+  std::vector<double> describe_seconds;
   std::size_t computed = 0;                              ///< descriptors computed in this run
   std::size_t cached = 0;                                ///< descriptors read from the cache
   bool interrupted = false;                              ///< true when the run stopped early
@@ -25,7 +27,8 @@ struct CollectionDescriptors
 /** \brief Describe every shape with every method, reading and filling the on-disk cache.
   *
   * Shapes are processed in parallel (\a threads, 0 = all cores), each surface loaded once and
-  * only when some method has no cached descriptor for it. Each new descriptor is written to the
+  * only when some method has no cached descriptor for it; methods built on one signature share
+  * it (ShapeSurface::computed), so it is computed once per shape. Each new descriptor is written to the
   * cache as soon as it exists, atomically, so a run that is stopped or killed resumes where it
   * stopped; temporary files a killed run left in the cache are removed first. A cached file that
   * does not read as a descriptor (e.g. damaged on disk) is computed again and replaced.

@@ -2,12 +2,14 @@
 
 #include <pcl_isomatch/signature_matrix.h>
 #include <pcl_isomatch/signature_options.h>
+#include <pcl_isomatch/signature_pipeline.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
 #include <Eigen/Core>
 
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,14 +18,25 @@ namespace pcl
 {
 namespace isomatch
 {
+/** \brief The signatures computed for one surface so far, keyed by
+  * describeSignatureParameters () of their settings. */
+using ComputedSignatures = std::map<std::string, SignatureResult>;
+
 /** \brief A shape as the methods describe it: its oriented points and, when they were sampled
   * from a mesh, the mesh's own area (SurfaceLoadingReport::mesh_area). Methods that compare sizes
   * take that exact area; for a cloud (mesh_area 0) they estimate it from the points.
+  *
+  * Several methods build on one signature: fps and fps_area on the same histograms, g2fps and
+  * hamza03 on the same GDM of 1024 points. When \a computed is set, each signature a method
+  * computes is kept there and the next method that needs it takes it instead of computing it
+  * again, the same bits. Like the surface itself, it belongs to one thread at a time.
   */
 struct ShapeSurface
 {
   pcl::PointCloud<pcl::PointNormal>::ConstPtr points;
   double mesh_area = 0.0;
+  /** Null: every method computes its own signature. */
+  std::shared_ptr<ComputedSignatures> computed;
 };
 
 /** \brief One row of the paper's Table 1: how a shape is described and how two are compared. */

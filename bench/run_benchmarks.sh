@@ -98,9 +98,10 @@ run /usr/bin/python3 "$root/bench/scipy_assignment.py" "$results/costs" "$result
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" \
   --benchmark_filter='^BM_Retrieval' --benchmark_out="$results/retrieval.json"
 
-# One shortest-path run, ours against Boost's Dijkstra on the same eSIG.
+# One shortest-path run, ours against Boost's Dijkstra on the same eSIG; the GDM on it from
+# early-stopped rows against full rows.
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" \
-  --benchmark_filter='^BM_(ShortestPaths|BoostDijkstra)$' --benchmark_out="$results/shortest_paths.json"
+  --benchmark_filter='^BM_(ShortestPaths|BoostDijkstra|GDMRows|GDMFullRows)(/|$)' --benchmark_out="$results/shortest_paths.json"
 
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" \
   --benchmark_filter='^BM_Signature/(10000|30000)/|^BM_SignatureReferencePoints/(64|128|256)/' \

@@ -1,9 +1,12 @@
 // BM_ShortestPaths and BM_BoostDijkstra: one full shortest-path run on the eSIG of the signature
 // surface, ours (ShortestPathSearch) against Boost's dijkstra_shortest_paths on the same graph.
+// BM_GDMRows and BM_GDMFullRows: the GDM of N = 256 FPS points on that graph, from early-stopped
+// rows against full rows, on one thread.
 #include "benchmark_cases.h"
 #include "boost_dijkstra_oracle.h"
 
 #include <pcl_isomatch/esig_estimation.h>
+#include <pcl_isomatch/geodesic_fps.h>
 #include <pcl_isomatch/shortest_path_search.h>
 #include <pcl_isomatch/signature_pipeline.h>
 
@@ -130,6 +133,46 @@ registerShortestPathBenchmarks (BenchmarkInputs &inputs)
     setInputCounters (state, input);
     state.counters["same_bits"] = same_bits ? 1 : 0;
   })->Unit (benchmark::kMillisecond);
+
+  // GeodesicFPS::compute without surface distances stops each row once the points after its own
+  // are settled; with them every row runs to the end. Both give the same GDM. One thread, as
+  // describeCollection computes each shape's GDM.
+  for (const bool full_rows : {false, true})
+    benchmark::RegisterBenchmark (full_rows ? "BM_GDMFullRows" : "BM_GDMRows", [&inputs, full_rows] (benchmark::State &state) {
+      const ShortestPathInput &input = shortestPathInput (inputs);
+      if (!input.error.empty ())
+      {
+        state.SkipWithError (input.error.c_str ());
+        return;
+      }
+      GeodesicFPS fps;
+      fps.setNumberOfThreads (1);
+      fps.setInputGraph (std::make_shared<const GeodesicGraph> (input.component));
+      std::vector<pcl::index_t> references;
+      Eigen::MatrixXf gdm;
+      DistanceRows surface_distances;
+      const auto compute = [&] {
+        return full_rows ? fps.compute (references, gdm, surface_distances) : fps.compute (references, gdm);
+      };
+      for (auto _ : state)
+      {
+        if (!compute ())
+        {
+          state.SkipWithError ("GeodesicFPS::compute failed");
+          return;
+        }
+        benchmark::DoNotOptimize (gdm.data ());
+      }
+      // Outside the timing: the other way gives the same GDM, bit for bit.
+      const Eigen::MatrixXf timed = gdm;
+      const bool other_ok = full_rows ? fps.compute (references, gdm) : fps.compute (references, gdm, surface_distances);
+      setInputCounters (state, input);
+      state.counters["reference_points"] = static_cast<double> (references.size ());
+      state.counters["same_bits"] = other_ok && gdm.size () == timed.size () &&
+                                            std::memcmp (gdm.data (), timed.data (), sizeof (float) * gdm.size ()) == 0
+                                        ? 1
+                                        : 0;
+    })->Unit (benchmark::kMillisecond);
 }
 } // namespace bench
 } // namespace isomatch

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <thread>
 #include <utility>
@@ -129,16 +130,17 @@ GeodesicFPS::sampleWithGDM (const GeodesicGraph &component, const std::vector<In
 {
   const auto n = static_cast<Eigen::Index> (chosen.size ());
   Eigen::MatrixXf gdm = Eigen::MatrixXf::Zero (n, n);
-  // With surface distances every row is a full run, row 0 included; a settled label is final,
-  // so the GDM entries are the same bits as from the early-stopped runs.
-  const Eigen::Index first_row = surface_distances ? 0 : 1;
-  // One thread chooses the points and publishes how many are ready; meanwhile the others
-  // compute the rows of the points already chosen, and the choosing thread joins them when
-  // done. Row j needs points 0 … j. Each row fills its own entries, so neither the thread count
-  // nor the schedule changes the result. Row 0 has no earlier points: without surface
-  // distances it needs no run.
+  // Rows 0 and 1 are full runs: their distances set the row order. With surface distances
+  // every row is; a settled label is final, so the GDM entries are the same bits either way.
+  const Eigen::Index full_rows = surface_distances ? n : std::min<Eigen::Index> (n, 2);
+  std::vector<std::vector<float>> ordering_rows (static_cast<std::size_t> (std::min<Eigen::Index> (n, 2)));
+  std::vector<Index> order;
+  // One thread chooses the points and publishes how many are ready; meanwhile the others run
+  // the full rows of the points already chosen, and the choosing thread joins them when done.
+  // Every entry is written by the one row that owns it, so neither the thread count nor the
+  // schedule changes the result.
   std::atomic<std::size_t> ready (0);
-  std::atomic<Eigen::Index> next_row (first_row);
+  std::atomic<Eigen::Index> next_full_row (0), next_position (2);
 #pragma omp parallel num_threads (threads_)
   {
     ShortestPathSearch search (component);
@@ -152,30 +154,62 @@ GeodesicFPS::sampleWithGDM (const GeodesicGraph &component, const std::vector<In
         ready.store (chosen.size (), std::memory_order_release);
       }
     }
-    std::vector<Index> earlier;
     std::vector<float> distances;
-    for (Eigen::Index j = next_row++; j < n; j = next_row++)
+    for (Eigen::Index j = next_full_row++; j < full_rows; j = next_full_row++)
     {
       while (ready.load (std::memory_order_acquire) <= static_cast<std::size_t> (j))
         std::this_thread::yield ();
+      std::vector<float> &row = j < 2 ? ordering_rows[static_cast<std::size_t> (j)] : distances;
+      search.distancesFrom (chosen[j], row);
       if (surface_distances)
       {
-        search.distancesFrom (chosen[j], distances);
         // Back to the input graph's numbering.
-        float *row = surface_distances->row (j).data ();
+        float *surface_row = surface_distances->row (j).data ();
         for (Index v = 0; v < vertex_of.size (); ++v)
-          row[vertex_of[v]] = distances[v];
-        for (Eigen::Index i = 0; i < j; ++i)
-          gdm (i, j) = gdm (j, i) = distances[chosen[i]];
-        continue;
+          surface_row[vertex_of[v]] = row[v];
       }
-      earlier.assign (chosen.begin (), chosen.begin () + j);
-      search.distancesTo (chosen[j], earlier, distances);
-      for (Eigen::Index i = 0; i < j; ++i)
-        gdm (i, j) = gdm (j, i) = distances[i];
+    }
+#pragma omp barrier
+#pragma omp single
+    order = rowOrder (ordering_rows, chosen);
+    // The other rows stop as soon as the points after their own in the row order are settled.
+    std::vector<Index> later;
+    for (Eigen::Index k = next_position++; !surface_distances && k + 1 < n; k = next_position++)
+    {
+      later.clear ();
+      for (Eigen::Index l = k + 1; l < n; ++l)
+        later.push_back (chosen[order[l]]);
+      search.distancesTo (chosen[order[k]], later, distances);
+      for (Eigen::Index l = k + 1; l < n; ++l)
+        gdm (order[k], order[l]) = gdm (order[l], order[k]) = distances[l - k - 1];
+    }
+  }
+  // The entries the full rows own.
+  for (Eigen::Index k = 0; k < full_rows; ++k)
+  {
+    const Index s = order[k];
+    for (Eigen::Index l = k + 1; l < n; ++l)
+    {
+      const Index t = order[l];
+      gdm (s, t) = gdm (t, s) = s < 2 ? ordering_rows[s][chosen[t]] : (*surface_distances) (s, vertex_of[chosen[t]]);
     }
   }
   return gdm;
+}
+
+std::vector<GeodesicFPS::Index>
+GeodesicFPS::rowOrder (const std::vector<std::vector<float>> &ordering_rows, const std::vector<Index> &chosen)
+{
+  std::vector<Index> order (chosen.size ());
+  std::iota (order.begin (), order.end (), Index{0});
+  if (chosen.size () <= 2)
+    return order;
+  const auto key = [&] (Index s) { return std::max (ordering_rows[0][chosen[s]], ordering_rows[1][chosen[s]]); };
+  std::sort (order.begin () + 2, order.end (), [&] (Index a, Index b) {
+    const float key_a = key (a), key_b = key (b);
+    return key_a > key_b || (key_a == key_b && a < b);
+  });
+  return order;
 }
 
 void

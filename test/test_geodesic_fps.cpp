@@ -10,7 +10,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <memory>
+#include <numeric>
 #include <random>
 #include <set>
 
@@ -112,9 +114,35 @@ surfaceGraph ()
   return graph;
 }
 
+/** The GDM as documented, from full Boost runs: entry (i, j) from the run of whichever of i and
+  * j comes first in the row order, which is points 0 and 1, then the others by decreasing
+  * max (d (0, ·), d (1, ·)), ties to the lower point. */
+Eigen::MatrixXf
+gdmFromFullRuns (const BoostDijkstraOracle &oracle, const std::vector<pcl::index_t> &references)
+{
+  const auto n = static_cast<int> (references.size ());
+  std::vector<std::vector<float>> runs;
+  for (const pcl::index_t r : references)
+    runs.push_back (oracle.distancesFrom (static_cast<GeodesicGraph::Index> (r)));
+  std::vector<int> order (n);
+  std::iota (order.begin (), order.end (), 0);
+  const auto key = [&] (int s) { return std::max (runs[0][references[s]], runs[1][references[s]]); };
+  if (n > 2)
+    std::stable_sort (order.begin () + 2, order.end (), [&] (int a, int b) { return key (a) > key (b); });
+  std::vector<int> position (n);
+  for (int k = 0; k < n; ++k)
+    position[order[k]] = k;
+  Eigen::MatrixXf gdm = Eigen::MatrixXf::Zero (n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      if (i != j)
+        gdm (i, j) = position[i] < position[j] ? runs[i][references[j]] : runs[j][references[i]];
+  return gdm;
+}
+
 /** Farthest point sampling as first written, with Boost's Dijkstra: a full run from every
   * point, the field as the minimum of full runs, chosen points marked −inf, ties to the first
-  * vertex, entry (i, j) from the run of the later point. */
+  * vertex; the GDM from full runs as documented (gdmFromFullRuns). */
 Sample
 naiveFarthestPointSampling (const GeodesicGraph &graph, int n)
 {
@@ -135,21 +163,17 @@ naiveFarthestPointSampling (const GeodesicGraph &graph, int n)
   };
   const BoostDijkstraOracle oracle (graph);
   Sample s;
-  s.gdm = Eigen::MatrixXf::Zero (n, n);
   s.references.push_back (farthest (oracle.distancesFrom (component.front ())));
   std::vector<float> nearest (graph.getNumberOfVertices (), std::numeric_limits<float>::infinity ());
-  for (int j = 0; j < n; ++j)
+  for (int j = 0; j + 1 < n; ++j)
   {
     const std::vector<float> distances = oracle.distancesFrom (s.references[j]);
-    for (int i = 0; i < j; ++i)
-      s.gdm (i, j) = s.gdm (j, i) = distances[s.references[i]];
-    if (j + 1 == n)
-      break;
     for (std::size_t v = 0; v < nearest.size (); ++v)
       nearest[v] = std::min (nearest[v], distances[v]);
     nearest[s.references[j]] = -std::numeric_limits<float>::infinity ();
     s.references.push_back (farthest (nearest));
   }
+  s.gdm = gdmFromFullRuns (oracle, s.references);
   return s;
 }
 
@@ -336,15 +360,7 @@ TEST (GeodesicFPS, UniformGDMMatchesFullRuns)
   testing::internal::CaptureStderr ();
   const Sample s = sample (surfaceGraph (), 40, SamplingMethod::UNIFORM, 9);
   testing::internal::GetCapturedStderr ();
-  const BoostDijkstraOracle oracle (*surfaceGraph ());
-  Eigen::MatrixXf expected = Eigen::MatrixXf::Zero (40, 40);
-  for (int j = 1; j < 40; ++j)
-  {
-    const std::vector<float> distances = oracle.distancesFrom (s.references[j]);
-    for (int i = 0; i < j; ++i)
-      expected (i, j) = expected (j, i) = distances[s.references[i]];
-  }
-  EXPECT_TRUE (sameBits (s.gdm, expected));
+  EXPECT_TRUE (sameBits (s.gdm, gdmFromFullRuns (BoostDijkstraOracle (*surfaceGraph ()), s.references)));
   for (const pcl::index_t r : s.references)
     EXPECT_LT (r, 5000);  // in the ellipsoid, the largest component
 }

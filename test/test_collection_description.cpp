@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <filesystem>
+#include <vector>
 
 namespace it = pcl::isomatch::test;
 
@@ -18,6 +20,20 @@ squareOff (double side)
 {
   const std::string s = std::to_string (side);
   return "OFF\n4 2 0\n0 0 0\n" + s + " 0 0\n" + s + " " + s + " 0\n0 " + s + " 0\n3 0 1 2\n3 0 2 3\n";
+}
+
+/** Squares of side 1 and \a side as the meshes square0.off and square1.off of folder/shapes,
+  * listed. */
+std::vector<pcl::isomatch::CollectionEntry>
+squareCollection (const std::filesystem::path &folder, double side)
+{
+  std::filesystem::create_directories (folder / "shapes");
+  it::writeFile (folder / "shapes" / "square0.off", squareOff (1.0));
+  it::writeFile (folder / "shapes" / "square1.off", squareOff (side));
+  std::vector<pcl::isomatch::CollectionEntry> entries;
+  std::string error;
+  EXPECT_TRUE (pcl::isomatch::listCollection ((folder / "shapes").string (), "", entries, error)) << error;
+  return entries;
 }
 
 bool
@@ -76,12 +92,9 @@ TEST (DescribeCollection, MethodsBuiltOnOneSignatureComputeItOnce)
 TEST (DescribeCollection, SharedSignaturesGiveEachMethodsOwnDescriptors)
 {
   const auto folder = it::temporaryFolder ("describe_collection_shared");
-  std::filesystem::create_directories (folder / "shapes");
-  it::writeFile (folder / "shapes" / "square0.off", squareOff (1.0));
-  it::writeFile (folder / "shapes" / "square1.off", squareOff (2.0));
-  std::vector<pcl::isomatch::CollectionEntry> entries;
+  const std::vector<pcl::isomatch::CollectionEntry> entries = squareCollection (folder, 2.0);
+  ASSERT_EQ (entries.size (), 2u);
   std::string error;
-  ASSERT_TRUE (pcl::isomatch::listCollection ((folder / "shapes").string (), "", entries, error)) << error;
   pcl::isomatch::SignatureOptions options;
   options.surface.samples = 600;
   options.signature.reference_points = 16;
@@ -111,12 +124,9 @@ TEST (DescribeCollection, SharedSignaturesGiveEachMethodsOwnDescriptors)
 TEST (DescribeCollection, MeshAreasReachTheSizeMethods)
 {
   const auto folder = it::temporaryFolder ("describe_collection_area");
-  std::filesystem::create_directories (folder / "shapes");
-  it::writeFile (folder / "shapes" / "square0.off", squareOff (1.0));
-  it::writeFile (folder / "shapes" / "square1.off", squareOff (3.0));
-  std::vector<pcl::isomatch::CollectionEntry> entries;
+  const std::vector<pcl::isomatch::CollectionEntry> entries = squareCollection (folder, 3.0);
+  ASSERT_EQ (entries.size (), 2u);
   std::string error;
-  ASSERT_TRUE (pcl::isomatch::listCollection ((folder / "shapes").string (), "", entries, error)) << error;
   pcl::isomatch::SignatureOptions options;
   options.surface.samples = 500;
   const auto area = pcl::isomatch::makeRetrievalMethod ("area", options, error);

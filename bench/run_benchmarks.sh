@@ -99,8 +99,9 @@ run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions
   --benchmark_filter='^BM_Retrieval' --benchmark_out="$results/retrieval.json"
 
 # One shortest-path run, ours against Boost's Dijkstra on the same eSIG; the GDM on it from
-# early-stopped rows against full rows.
-run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" \
+# early-stopped rows against full rows. The pairs are compared as ratios, so their repetitions
+# are interleaved: a slow spell of the machine then falls on both sides alike.
+run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true \
   --benchmark_filter='^BM_(ShortestPaths|BoostDijkstra|GDMRows|GDMFullRows)(/|$)' --benchmark_out="$results/shortest_paths.json"
 
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" \

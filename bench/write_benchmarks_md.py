@@ -437,7 +437,9 @@ def main():
         f"and of N ≥ 512, which had {machine.get('large_repetitions', '?')} repetition(s) (run_benchmarks.sh "
         "repeats them fully only when a 30k-point signature takes under 1 s, to stay within ~15 minutes). "
         "Times are medians over the repetitions (Runs = repetitions × iterations per repetition); each "
-        "repetition is the mean of its iterations. "
+        "repetition is the mean of its iterations. The shortest-path and GDM cases, read as ratios of a pair, "
+        "run their repetitions interleaved at random (--benchmark_enable_random_interleaving), so that a slow "
+        "spell of the machine falls on both sides of a pair alike. "
         "Signatures and retrieval are multi-threaded and timed by wall clock; CPU is the whole process's.",
         "",
         "## Targets (issue 3)",

@@ -365,6 +365,33 @@ TEST (GeodesicFPS, UniformGDMMatchesFullRuns)
     EXPECT_LT (r, 5000);  // in the ellipsoid, the largest component
 }
 
+TEST (GeodesicFPS, FewPointsFollowTheRowOrderToo)
+{
+  // N = 1, 2 and 3: no row to order, one pair, one point after the two full rows; both sampling
+  // methods, with and without surface distances.
+  testing::internal::CaptureStderr ();
+  const BoostDijkstraOracle oracle (*surfaceGraph ());
+  for (const SamplingMethod method : {SamplingMethod::FARTHEST_POINT, SamplingMethod::UNIFORM})
+    for (const int n : {1, 2, 3})
+    {
+      const Sample s = sample (surfaceGraph (), n, method, 7, 2);
+      ASSERT_EQ (s.references.size (), static_cast<std::size_t> (n));
+      EXPECT_TRUE (sameBits (s.gdm, gdmFromFullRuns (oracle, s.references))) << n << " points";
+      GeodesicFPS fps;
+      fps.setInputGraph (surfaceGraph ());
+      fps.setNumberOfReferencePoints (n);
+      fps.setSamplingMethod (method);
+      fps.setSeed (7);
+      std::vector<pcl::index_t> references;
+      Eigen::MatrixXf gdm;
+      pcl::isomatch::DistanceRows surface;
+      ASSERT_TRUE (fps.compute (references, gdm, surface));
+      EXPECT_EQ (references, s.references) << n << " points";
+      EXPECT_TRUE (sameBits (gdm, s.gdm)) << n << " points";
+    }
+  testing::internal::GetCapturedStderr ();
+}
+
 TEST (GeodesicFPS, ResultsAreTheSameForAnyThreadCount)
 {
   testing::internal::CaptureStderr ();

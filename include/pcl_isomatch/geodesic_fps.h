@@ -44,15 +44,15 @@ using DistanceRows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen:
   *
   * The GDM's entries come from one Dijkstra run per reference point, each owning the entries to
   * the points after its own in the row order: points 0 and 1 (full runs), then the others by
-  * decreasing distance to the farther of those two (ties: the lower point). For farthest point
-  * sampling 0 and 1 are the ends of the double sweep, so the order runs from the ends of the
-  * shape inwards, and each run stops as soon as the points after its own are settled: the later
-  * a point, the closer its remaining points, so most runs stop short of the far end of the
-  * shape. Entry (i, j) is the distance found by the run of
-  * whichever of i and j comes first in that order, and (j, i) is the same value: the matrix is
-  * exactly symmetric with a zero diagonal, in the units of the graph's edge lengths, and the same
-  * bit for bit for any number of threads. The rows run in parallel. Row i belongs to reference
-  * point i, in the order of selection.
+  * decreasing max (d (0, ·), d (1, ·)), the larger of their distances to those two (ties: the
+  * lower point). For farthest point sampling 0 and 1 are the ends of the double sweep, so the
+  * order runs from the ends of the shape inwards, and each run stops as soon as the points after
+  * its own are settled: the later a point, the closer its remaining points, so most runs stop
+  * short of the far end of the shape. Entry (i, j) is the distance found by the run of whichever
+  * of i and j comes first in that order, and (j, i) is the same value: the matrix is exactly
+  * symmetric with a zero diagonal, in the units of the graph's edge lengths, and the same bit
+  * for bit for any number of threads. The rows run in parallel. Row i belongs to reference point
+  * i, in the order of selection.
   *
   * On request (the overload of compute () with surface distances) the rows run to the end
   * instead, and also give the distance from each reference point to every vertex: the
@@ -188,9 +188,9 @@ class GeodesicFPS
     sampleWithGDM (const GeodesicGraph &component, const std::vector<Index> &vertex_of,
                    std::vector<Index> &chosen, DistanceRows *surface_distances) const;
 
-    /** \brief The row order: points 0 and 1, then the others by decreasing distance to the
-      * farther of those two (ties: the lower point), from \a ordering_rows, the full runs from
-      * points 0 and 1 (component numbers). */
+    /** \brief The row order: points 0 and 1, then the others by decreasing max (d (0, ·),
+      * d (1, ·)) (ties: the lower point), from \a ordering_rows, the full runs from points 0 and
+      * 1 (component numbers). */
     static std::vector<Index>
     rowOrder (const std::vector<std::vector<float>> &ordering_rows, const std::vector<Index> &chosen);
 

@@ -172,6 +172,17 @@ GeodesicFPS::sampleWithGDM (const GeodesicGraph &component, const std::vector<In
 #pragma omp barrier
 #pragma omp single
     order = rowOrder (ordering_rows, chosen);
+    // The entries the full rows own, read once every point is chosen.
+#pragma omp for schedule (dynamic, 8)
+    for (Eigen::Index k = 0; k < full_rows; ++k)
+    {
+      const Index s = order[k];
+      for (Eigen::Index l = k + 1; l < n; ++l)
+      {
+        const Index t = order[l];
+        gdm (s, t) = gdm (t, s) = s < 2 ? ordering_rows[s][chosen[t]] : (*surface_distances) (s, vertex_of[chosen[t]]);
+      }
+    }
     // The other rows stop as soon as the points after their own in the row order are settled.
     std::vector<Index> later;
     for (Eigen::Index k = next_position++; !surface_distances && k + 1 < n; k = next_position++)
@@ -182,16 +193,6 @@ GeodesicFPS::sampleWithGDM (const GeodesicGraph &component, const std::vector<In
       search.distancesTo (chosen[order[k]], later, distances);
       for (Eigen::Index l = k + 1; l < n; ++l)
         gdm (order[k], order[l]) = gdm (order[l], order[k]) = distances[l - k - 1];
-    }
-  }
-  // The entries the full rows own.
-  for (Eigen::Index k = 0; k < full_rows; ++k)
-  {
-    const Index s = order[k];
-    for (Eigen::Index l = k + 1; l < n; ++l)
-    {
-      const Index t = order[l];
-      gdm (s, t) = gdm (t, s) = s < 2 ? ordering_rows[s][chosen[t]] : (*surface_distances) (s, vertex_of[chosen[t]]);
     }
   }
   return gdm;

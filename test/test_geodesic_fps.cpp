@@ -392,6 +392,33 @@ TEST (GeodesicFPS, FewPointsFollowTheRowOrderToo)
   testing::internal::GetCapturedStderr ();
 }
 
+TEST (GeodesicFPS, GDMIsExactWhileRowsRunBesideTheChoice)
+{
+  // On a 200×150 grid, choosing 160 points takes long enough that the other threads run rows of
+  // the first points while the later ones are still being chosen. Every entry must still be the
+  // Manhattan distance, with and without surface distances, on 1 to 3 threads.
+  constexpr int width = 200, height = 150, points = 160;
+  const auto graph = gridGraph (width, height);
+  for (const bool with_surface_distances : {false, true})
+    for (const unsigned threads : {1u, 2u, 3u})
+    {
+      GeodesicFPS fps;
+      fps.setInputGraph (graph);
+      fps.setNumberOfReferencePoints (points);
+      fps.setNumberOfThreads (threads);
+      std::vector<pcl::index_t> r;
+      Eigen::MatrixXf gdm;
+      pcl::isomatch::DistanceRows surface;
+      ASSERT_TRUE (with_surface_distances ? fps.compute (r, gdm, surface) : fps.compute (r, gdm));
+      int wrong = 0;
+      for (int i = 0; i < points; ++i)
+        for (int j = 0; j < points; ++j)
+          wrong += gdm (i, j) != static_cast<float> (std::abs (r[i] % width - r[j] % width) +
+                                                      std::abs (r[i] / width - r[j] / width));
+      EXPECT_EQ (wrong, 0) << threads << " threads, surface distances " << with_surface_distances;
+    }
+}
+
 TEST (GeodesicFPS, ResultsAreTheSameForAnyThreadCount)
 {
   testing::internal::CaptureStderr ();

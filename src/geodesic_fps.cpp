@@ -183,16 +183,20 @@ GeodesicFPS::sampleWithGDM (const GeodesicGraph &component, const std::vector<In
         gdm (s, t) = gdm (t, s) = s < 2 ? ordering_rows[s][chosen[t]] : (*surface_distances) (s, vertex_of[chosen[t]]);
       }
     }
-    // The other rows stop as soon as the points after their own in the row order are settled.
-    std::vector<Index> later;
-    for (Eigen::Index k = next_position++; !surface_distances && k + 1 < n; k = next_position++)
+    // Without surface distances, the other rows stop as soon as the points after their own in
+    // the row order are settled.
+    if (!surface_distances)
     {
-      later.clear ();
-      for (Eigen::Index l = k + 1; l < n; ++l)
-        later.push_back (chosen[order[l]]);
-      search.distancesTo (chosen[order[k]], later, distances);
-      for (Eigen::Index l = k + 1; l < n; ++l)
-        gdm (order[k], order[l]) = gdm (order[l], order[k]) = distances[l - k - 1];
+      std::vector<Index> later;
+      for (Eigen::Index k = next_position++; k + 1 < n; k = next_position++)
+      {
+        later.clear ();
+        for (Eigen::Index l = k + 1; l < n; ++l)
+          later.push_back (chosen[order[l]]);
+        search.distancesTo (chosen[order[k]], later, distances);
+        for (Eigen::Index l = k + 1; l < n; ++l)
+          gdm (order[k], order[l]) = gdm (order[l], order[k]) = distances[l - k - 1];
+      }
     }
   }
   return gdm;

@@ -18,25 +18,32 @@ chiSquareDistance (const float *a, const float *b, int bins)
   return 0.5f * sum;
 }
 
-CostMatrix
-chiSquareCostMatrix (const SignatureMatrix &x, const SignatureMatrix &y)
+void
+chiSquareCostMatrix (const SignatureMatrix &x, const SignatureMatrix &y, CostMatrix &cost)
 {
   assert (x.cols () == y.cols ());
   const auto rows = static_cast<int> (x.rows ());
   const auto columns = static_cast<int> (y.rows ());
   const auto bins = static_cast<int> (x.cols ());
 
-  detail::BinGroups x_groups;
-  detail::groupByBinValue (x.data (), rows, bins, x_groups);
+  thread_local detail::ChiSquareScratch scratch;
+  detail::groupByBinValue (x.data (), rows, bins, scratch.x_groups);
   // y transposed (bin-major), so that bin k of every y row is one contiguous run.
-  std::vector<float> y_by_bin (static_cast<std::size_t> (bins) * columns);
+  scratch.y_by_bin.resize (static_cast<std::size_t> (bins) * columns);
   for (int j = 0; j < columns; ++j)
     for (int k = 0; k < bins; ++k)
-      y_by_bin[static_cast<std::size_t> (k) * columns + j] = y (j, k);
+      scratch.y_by_bin[static_cast<std::size_t> (k) * columns + j] = y (j, k);
 
-  CostMatrix cost (rows, columns);
+  cost.resize (rows, columns);
   detail::chiSquareKernels (detail::bestInstructionSet ())
-      .cost_matrix (x_groups, y_by_bin.data (), columns, cost.data ());
+      .cost_matrix (scratch.x_groups, scratch.y_by_bin.data (), columns, cost.data (), scratch.terms);
+}
+
+CostMatrix
+chiSquareCostMatrix (const SignatureMatrix &x, const SignatureMatrix &y)
+{
+  CostMatrix cost;
+  chiSquareCostMatrix (x, y, cost);
   return cost;
 }
 } // namespace isomatch

@@ -66,15 +66,17 @@ constexpr int kRowsAtOnce = 8;
   * divisions), then each row's sum of its groups' terms, in bin order like chiSquareDistance. */
 template <int Bytes>
 inline __attribute__ ((always_inline)) void
-chiSquareCostMatrix (const BinGroups &x, const float *y_by_bin, int columns, float *cost)
+chiSquareCostMatrix (const BinGroups &x, const float *y_by_bin, int columns, float *cost,
+                     std::vector<float> &terms)
 {
   using Values = Block<float, Bytes>;
   constexpr int lanes = lanesOf<Values> ();
   const int groups = static_cast<int> (x.value.size ());
   const int bins = x.bins;
-  std::vector<float> terms (static_cast<std::size_t> (groups) * lanes);
-  const auto termsOf = [&terms] (int group) {
-    return terms.data () + static_cast<std::ptrdiff_t> (group) * lanes;
+  terms.resize (static_cast<std::size_t> (groups) * lanes);
+  float *const term_values = terms.data ();
+  const auto termsOf = [term_values] (int group) {
+    return term_values + static_cast<std::ptrdiff_t> (group) * lanes;
   };
   const auto groupsOf = [&x, bins] (int row) {
     return x.row_group.data () + static_cast<std::ptrdiff_t> (row) * bins;
@@ -135,24 +137,27 @@ chiSquareCostMatrix (const BinGroups &x, const float *y_by_bin, int columns, flo
 }
 
 void
-chiSquareCostMatrixBaseline (const BinGroups &x, const float *y_by_bin, int columns, float *cost)
+chiSquareCostMatrixBaseline (const BinGroups &x, const float *y_by_bin, int columns, float *cost,
+                             std::vector<float> &terms)
 {
-  chiSquareCostMatrix<16> (x, y_by_bin, columns, cost);
+  chiSquareCostMatrix<16> (x, y_by_bin, columns, cost, terms);
 }
 const ChiSquareKernels kKernelsBaseline{chiSquareCostMatrixBaseline};
 
 #ifdef PCL_ISOMATCH_X86_DISPATCH
 PCL_ISOMATCH_TARGET_AVX2 void
-chiSquareCostMatrixAvx2 (const BinGroups &x, const float *y_by_bin, int columns, float *cost)
+chiSquareCostMatrixAvx2 (const BinGroups &x, const float *y_by_bin, int columns, float *cost,
+                             std::vector<float> &terms)
 {
-  chiSquareCostMatrix<32> (x, y_by_bin, columns, cost);
+  chiSquareCostMatrix<32> (x, y_by_bin, columns, cost, terms);
 }
 const ChiSquareKernels kKernelsAvx2{chiSquareCostMatrixAvx2};
 
 PCL_ISOMATCH_TARGET_AVX512 void
-chiSquareCostMatrixAvx512 (const BinGroups &x, const float *y_by_bin, int columns, float *cost)
+chiSquareCostMatrixAvx512 (const BinGroups &x, const float *y_by_bin, int columns, float *cost,
+                             std::vector<float> &terms)
 {
-  chiSquareCostMatrix<64> (x, y_by_bin, columns, cost);
+  chiSquareCostMatrix<64> (x, y_by_bin, columns, cost, terms);
 }
 const ChiSquareKernels kKernelsAvx512{chiSquareCostMatrixAvx512};
 #endif

@@ -46,8 +46,20 @@ groupByBinValue (const float *signature, int rows, int bins, BinGroups &groups);
 struct ChiSquareKernels
 {
   /** cost[i * columns + j] = chiSquareDistance (x_i, y_j) for every row i of x and j < columns,
-    * from the groups of x and y stored bin by bin: y_by_bin[k * columns + j] = y (j, k). */
-  void (*cost_matrix) (const BinGroups &x, const float *y_by_bin, int columns, float *cost);
+    * from the groups of x and y stored bin by bin: y_by_bin[k * columns + j] = y (j, k).
+    *  terms is working memory, resized as needed. */
+  void (*cost_matrix) (const BinGroups &x, const float *y_by_bin, int columns, float *cost,
+                       std::vector<float> &terms);
+};
+
+/** The working memory of one cost matrix, kept between matrices so that a loop of them (a
+  * retrieval run makes thousands) does not allocate: on some machines the page faults of
+  * fresh memory cost more than the matrix itself. */
+struct ChiSquareScratch
+{
+  BinGroups x_groups;
+  std::vector<float> y_by_bin;
+  std::vector<float> terms;
 };
 
 /** The kernel compiled for \a set; \a set must be one of supportedInstructionSets (). */

@@ -49,7 +49,9 @@ matchSignatures (const SignatureMatrix &x, const SignatureMatrix &y, SignatureMa
     return false;
   }
 
-  const CostMatrix cost = chiSquareCostMatrix (x, y);
+  // Kept per thread: a fresh N × N matrix for every pair would take its page faults anew.
+  thread_local CostMatrix cost;
+  chiSquareCostMatrix (x, y, cost);
   std::vector<int> assignment;
   double dissimilarity = 0.;
   if (!solveLinearAssignment (cost, assignment, dissimilarity, error))

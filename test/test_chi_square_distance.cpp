@@ -136,6 +136,29 @@ TEST (ChiSquareCostMatrix, EqualsScalarFunctionBitForBit)
     }
 }
 
+TEST (ChiSquareCostMatrix, OneMatrixReusedForPairsOfEveryShapeKeepsTheBits)
+{
+  // The matrix and the per-thread working memory carry over from pair to pair, larger and
+  // smaller ones in turn, with count histograms (many groups) and continuous ones alternating.
+  std::mt19937 rng (21);
+  CostMatrix cost;
+  int pair = 0;
+  for (const auto &size : {std::pair<int, int> (64, 64), std::pair<int, int> (5, 130), std::pair<int, int> (100, 37),
+                           std::pair<int, int> (1, 1), std::pair<int, int> (64, 64)})
+  {
+    const bool counts = pair++ % 2 == 0;
+    const SignatureMatrix x = counts ? countHistograms (size.first, 16, rng) : randomHistograms (size.first, 16, rng);
+    const SignatureMatrix y = counts ? countHistograms (size.second, 16, rng) : randomHistograms (size.second, 16, rng);
+    chiSquareCostMatrix (x, y, cost);
+    ASSERT_EQ (cost.rows (), x.rows ());
+    ASSERT_EQ (cost.cols (), y.rows ());
+    for (int i = 0; i < x.rows (); ++i)
+      for (int j = 0; j < y.rows (); ++j)
+        ASSERT_EQ (cost (i, j), chiSquareDistance (x.row (i).data (), y.row (j).data (), 16))
+            << "pair " << pair << ", entry (" << i << ", " << j << ")";
+  }
+}
+
 TEST (ChiSquareCostMatrix, GroupsHoldTheRowsOfEqualValueInABin)
 {
   std::mt19937 rng (9);
@@ -182,7 +205,8 @@ TEST (ChiSquareCostMatrix, KernelEqualsScalarFunctionOnEveryInstructionSet)
             for (int k = 0; k < bins; ++k)
               y_by_bin[static_cast<std::size_t> (k * size.second + j)] = y (j, k);
           CostMatrix cost (size.first, size.second);
-          chiSquareKernels (set).cost_matrix (groups, y_by_bin.data (), size.second, cost.data ());
+          std::vector<float> terms;
+          chiSquareKernels (set).cost_matrix (groups, y_by_bin.data (), size.second, cost.data (), terms);
           for (int i = 0; i < size.first; ++i)
             for (int j = 0; j < size.second; ++j)
               ASSERT_EQ (cost (i, j), chiSquareDistance (x.row (i).data (), y.row (j).data (), bins))

@@ -36,5 +36,15 @@ chiSquareDistance (const float *a, const float *b, int bins);
   */
 CostMatrix
 chiSquareCostMatrix (const SignatureMatrix &x, const SignatureMatrix &y);
+
+/** \brief The same cost matrix, written into \a cost, which is resized only when its shape
+  * differs: a loop that passes the same matrix allocates nothing after its first pass (the
+  * working memory is kept per thread, as the assignment solver's is).
+  * \param[in] x the first signature, N_x × B
+  * \param[in] y the second signature, N_y × B; precondition: y.cols () == x.cols ()
+  * \param[out] cost the N_x × N_y cost matrix
+  */
+void
+chiSquareCostMatrix (const SignatureMatrix &x, const SignatureMatrix &y, CostMatrix &cost);
 } // namespace isomatch
 } // namespace pcl

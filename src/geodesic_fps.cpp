@@ -1,3 +1,4 @@
+#include <pcl_isomatch/batched_shortest_paths.h>
 #include <pcl_isomatch/geodesic_fps.h>
 #include <pcl_isomatch/shortest_path_search.h>
 
@@ -57,6 +58,77 @@ farthest (const std::vector<float> &field, const std::vector<bool> &picked, cons
     }
   }
   return best;
+}
+
+/** \brief The reference points (indices into \a chosen) in batches of up to
+  * BatchedShortestPaths::kSources that lie near one another: its sweeps settle sooner when the
+  * sources' distance fields are alike. Every vertex goes to the point the fewest arcs away (one
+  * breadth-first search from all points at once); a batch grows breadth-first from the lowest
+  * point not yet batched through points whose regions touch, and takes the next lowest when
+  * that runs out. Only the speed depends on the grouping, never a distance.
+  */
+std::vector<std::vector<Index>>
+nearbyBatches (const GeodesicGraph &graph, const std::vector<Index> &chosen)
+{
+  constexpr Index kNoPoint = std::numeric_limits<Index>::max ();
+  const std::size_t points = chosen.size ();
+  std::vector<Index> region (graph.getNumberOfVertices (), kNoPoint), queue;
+  for (std::size_t i = 0; i < points; ++i)
+    if (region[chosen[i]] == kNoPoint)
+    {
+      region[chosen[i]] = static_cast<Index> (i);
+      queue.push_back (chosen[i]);
+    }
+  for (std::size_t head = 0; head < queue.size (); ++head)
+    for (auto arc = graph.arcsBegin (queue[head]); arc != graph.arcsEnd (queue[head]); ++arc)
+      if (region[arc->target] == kNoPoint)
+      {
+        region[arc->target] = region[queue[head]];
+        queue.push_back (arc->target);
+      }
+  std::vector<std::vector<Index>> touching (points);
+  for (const Index v : queue)
+    for (auto arc = graph.arcsBegin (v); arc != graph.arcsEnd (v); ++arc)
+      if (region[arc->target] != region[v])
+        touching[region[v]].push_back (region[arc->target]);
+  for (auto &neighbours : touching)
+  {
+    std::sort (neighbours.begin (), neighbours.end ());
+    neighbours.erase (std::unique (neighbours.begin (), neighbours.end ()), neighbours.end ());
+  }
+
+  std::vector<std::vector<Index>> batches;
+  std::vector<bool> batched (points, false);
+  // The batch that last queued each point, so that a batch queues a point once.
+  std::vector<std::size_t> queued_by (points, std::numeric_limits<std::size_t>::max ());
+  std::size_t remaining = points, lowest = 0;
+  while (remaining > 0)
+  {
+    const std::size_t id = batches.size ();
+    std::vector<Index> batch, frontier;
+    for (std::size_t head = 0; batch.size () < static_cast<std::size_t> (BatchedShortestPaths::kSources) && remaining > 0;)
+    {
+      if (head == frontier.size ())
+      {
+        while (batched[lowest])
+          ++lowest;
+        frontier.push_back (static_cast<Index> (lowest));
+        queued_by[lowest] = id;
+      }
+      const Index point = frontier[head++];
+      batched[point] = true;
+      --remaining;
+      batch.push_back (point);
+      for (const Index neighbour : touching[point])
+        if (!batched[neighbour] && queued_by[neighbour] != id)
+        {
+          queued_by[neighbour] = id;
+          frontier.push_back (neighbour);
+        }
+    }
+    batches.push_back (std::move (batch));
+  }
+  return batches;
 }
 } // namespace
 
@@ -131,19 +203,22 @@ GeodesicFPS::sampleWithGDM (const GeodesicGraph &component, const std::vector<In
   const auto n = static_cast<Eigen::Index> (chosen.size ());
   Eigen::MatrixXf gdm = Eigen::MatrixXf::Zero (n, n);
   // Rows 0 and 1 are full runs: their distances set the row order. With surface distances
-  // every row is; a settled label is final, so the GDM entries are the same bits either way.
+  // every row is, from BatchedShortestPaths, whose distances are Dijkstra's bit for bit, so the
+  // GDM entries are the same either way.
   const Eigen::Index full_rows = surface_distances ? n : std::min<Eigen::Index> (n, 2);
   std::vector<std::vector<float>> ordering_rows (static_cast<std::size_t> (std::min<Eigen::Index> (n, 2)));
   std::vector<Index> order;
-  // One thread chooses the points and publishes how many are ready; meanwhile the others run
-  // the full rows of the points already chosen, and the choosing thread joins them when done.
+  // Without surface distances, one thread chooses the points and publishes how many are ready;
+  // meanwhile another runs rows 0 and 1, and the choosing thread joins the rows when done.
   // Every entry is written by the one row that owns it, so neither the thread count nor the
   // schedule changes the result.
   std::atomic<std::size_t> ready (0);
   std::atomic<Eigen::Index> next_full_row (0), next_position (2);
+  std::vector<std::vector<Index>> batches;
 #pragma omp parallel num_threads (threads_)
   {
     ShortestPathSearch search (component);
+    std::vector<float> distances;
 #pragma omp single nowait
     {
       if (method_ == SamplingMethod::FARTHEST_POINT)
@@ -154,19 +229,46 @@ GeodesicFPS::sampleWithGDM (const GeodesicGraph &component, const std::vector<In
         ready.store (chosen.size (), std::memory_order_release);
       }
     }
-    std::vector<float> distances;
-    for (Eigen::Index j = next_full_row++; j < full_rows; j = next_full_row++)
+    if (surface_distances)
     {
-      while (ready.load (std::memory_order_acquire) <= static_cast<std::size_t> (j))
-        std::this_thread::yield ();
-      std::vector<float> &row = j < 2 ? ordering_rows[static_cast<std::size_t> (j)] : distances;
-      search.distancesFrom (chosen[j], row);
-      if (surface_distances)
+      // Every row runs to the end, 16 at a time: the batches group nearby points, so they wait
+      // for the choice of all of them.
+#pragma omp barrier
+#pragma omp single
+      batches = nearbyBatches (component, chosen);
+      BatchedShortestPaths batch (component);
+      std::vector<Index> sources;
+#pragma omp for schedule (dynamic, 1)
+      for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t> (batches.size ()); ++b)
       {
-        // Back to the input graph's numbering.
-        float *surface_row = surface_distances->row (j).data ();
-        for (Index v = 0; v < vertex_of.size (); ++v)
-          surface_row[vertex_of[v]] = row[v];
+        const std::vector<Index> &rows = batches[static_cast<std::size_t> (b)];
+        sources.clear ();
+        for (const Index j : rows)
+          sources.push_back (chosen[j]);
+        batch.compute (sources);
+        for (std::size_t lane = 0; lane < rows.size (); ++lane)
+        {
+          // Back to the input graph's numbering.
+          float *surface_row = surface_distances->row (rows[lane]).data ();
+          for (Index v = 0; v < vertex_of.size (); ++v)
+            surface_row[vertex_of[v]] = batch.distance (static_cast<int> (lane), v);
+          if (rows[lane] < 2)
+          {
+            std::vector<float> &ordering_row = ordering_rows[rows[lane]];
+            ordering_row.resize (vertex_of.size ());
+            for (Index v = 0; v < vertex_of.size (); ++v)
+              ordering_row[v] = batch.distance (static_cast<int> (lane), v);
+          }
+        }
+      }
+    }
+    else
+    {
+      for (Eigen::Index j = next_full_row++; j < full_rows; j = next_full_row++)
+      {
+        while (ready.load (std::memory_order_acquire) <= static_cast<std::size_t> (j))
+          std::this_thread::yield ();
+        search.distancesFrom (chosen[j], ordering_rows[static_cast<std::size_t> (j)]);
       }
     }
 #pragma omp barrier

@@ -1,6 +1,9 @@
 #include "boost_dijkstra_oracle.h"
 #include "sampled_surfaces.h"
 
+#include "../src/sweep_kernels.h"
+
+#include <pcl_isomatch/batched_shortest_paths.h>
 #include <pcl_isomatch/esig_estimation.h>
 #include <pcl_isomatch/shortest_path_search.h>
 
@@ -11,6 +14,7 @@
 #include <limits>
 #include <random>
 
+using pcl::isomatch::BatchedShortestPaths;
 using pcl::isomatch::GeodesicGraph;
 using pcl::isomatch::ShortestPathSearch;
 using Index = GeodesicGraph::Index;
@@ -207,4 +211,79 @@ TEST (ShortestPathSearch, EmptyGraph)
   ShortestPathSearch search (graph);
   std::vector<float> distances;
   EXPECT_FALSE (search.distancesFrom (0, distances));
+}
+
+TEST (BatchedShortestPaths, EveryLaneMatchesBoostOnEveryInstructionSet)
+{
+  // Random graphs: parallel edges, zero lengths, rounding sums and, for the sparse one, vertices
+  // no source reaches. Full and partial batches, with a repeated source.
+  using namespace pcl::isomatch::detail;
+  for (const auto [vertices, edges] : {std::pair<std::size_t, std::size_t>{50, 40}, {300, 1500}, {2000, 30000}})
+  {
+    const GeodesicGraph graph = randomGraph (vertices, edges, static_cast<unsigned> (vertices) + 1);
+    const BoostDijkstraOracle oracle (graph);
+    for (const std::size_t count : {1u, 5u, 16u})
+    {
+      std::vector<Index> sources;
+      for (std::size_t lane = 0; lane < count; ++lane)
+        sources.push_back (static_cast<Index> ((lane * 7919 + count) % vertices));
+      if (count == 5)
+        sources[3] = sources[1];
+      for (const InstructionSet set : supportedInstructionSets ())
+      {
+        std::vector<float> labels;
+        std::vector<std::uint8_t> stale;
+        EXPECT_GE (sweepShortestPaths (graph, sources, labels, stale, set), 1u);
+        ASSERT_EQ (labels.size (), vertices * kSweepLanes);
+        for (int lane = 0; lane < kSweepLanes; ++lane)
+        {
+          std::vector<float> distances (vertices);
+          for (std::size_t v = 0; v < vertices; ++v)
+            distances[v] = labels[v * kSweepLanes + lane];
+          const std::vector<float> expected = static_cast<std::size_t> (lane) < count
+                                                  ? oracle.distancesFrom (sources[lane])
+                                                  : std::vector<float> (vertices, kInf);
+          EXPECT_TRUE (sameBits (distances, expected)) << vertices << " vertices, " << count << " sources, lane "
+                                                       << lane << ", instruction set " << static_cast<int> (set);
+        }
+      }
+    }
+  }
+}
+
+TEST (BatchedShortestPaths, MatchesBoostOnAnESIGAndRunsAgain)
+{
+  // One object, two batches: the second must not see the first's labels.
+  const GeodesicGraph graph = sphereESIG (6000);
+  const BoostDijkstraOracle oracle (graph);
+  BatchedShortestPaths batch (graph);
+  for (const Index first : {0u, 3001u})
+  {
+    std::vector<Index> sources;
+    for (Index lane = 0; lane < BatchedShortestPaths::kSources; ++lane)
+      sources.push_back ((first + lane * 373) % 6000);
+    ASSERT_TRUE (batch.compute (sources));
+    EXPECT_GE (batch.getNumberOfSweeps (), 2u);
+    for (int lane = 0; lane < BatchedShortestPaths::kSources; ++lane)
+    {
+      std::vector<float> distances (6000);
+      for (Index v = 0; v < 6000; ++v)
+        distances[v] = batch.distance (lane, v);
+      EXPECT_TRUE (sameBits (distances, oracle.distancesFrom (sources[static_cast<std::size_t> (lane)])))
+          << "batch from " << first << ", lane " << lane;
+    }
+  }
+}
+
+TEST (BatchedShortestPaths, RefusesBadSourcesAndKeepsTheLastDistances)
+{
+  const GeodesicGraph graph = randomGraph (300, 1500, 3);
+  BatchedShortestPaths batch (graph);
+  ASSERT_TRUE (batch.compute ({7}));
+  const float kept = batch.distance (0, 100);
+  EXPECT_FALSE (batch.compute ({}));
+  EXPECT_FALSE (batch.compute (std::vector<Index> (BatchedShortestPaths::kSources + 1, 0)));
+  EXPECT_FALSE (batch.compute ({1, 300}));
+  EXPECT_EQ (batch.distance (0, 100), kept);
+  EXPECT_EQ (batch.distance (0, 7), 0.f);
 }

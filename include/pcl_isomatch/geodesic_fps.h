@@ -57,7 +57,9 @@ using DistanceRows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen:
   * On request (the overload of compute () with surface distances) the rows run to the end
   * instead, and also give the distance from each reference point to every vertex: the
   * distribution of the geodesic distances from a point to the whole surface, not only to the
-  * other reference points. The GDM is the same bit for bit either way.
+  * other reference points. Those rows are computed 16 at a time, once every point is chosen, by
+  * BatchedShortestPaths, for batches of points that lie near one another; its distances are
+  * Dijkstra's bit for bit, so the GDM is the same either way.
   *
   * Geodesics are finite only within a connected component: when the graph has several, the
   * largest one (ties: the one holding the lowest vertex) is sampled, the others are dropped

@@ -1,10 +1,12 @@
 // BM_ShortestPaths and BM_BoostDijkstra: one full shortest-path run on the eSIG of the signature
 // surface, ours (ShortestPathSearch) against Boost's dijkstra_shortest_paths on the same graph.
+// BM_BatchedShortestPaths: the same sources 16 at a time (BatchedShortestPaths).
 // BM_GDMRows and BM_GDMFullRows: the GDM of N = 256 FPS points on that graph, from early-stopped
 // rows against full rows, on one thread.
 #include "benchmark_cases.h"
 #include "boost_dijkstra_oracle.h"
 
+#include <pcl_isomatch/batched_shortest_paths.h>
 #include <pcl_isomatch/esig_estimation.h>
 #include <pcl_isomatch/geodesic_fps.h>
 #include <pcl_isomatch/shortest_path_search.h>
@@ -12,6 +14,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <memory>
@@ -131,6 +134,53 @@ registerShortestPathBenchmarks (BenchmarkInputs &inputs)
       next = (next + 1) % input.sources.size ();
     }
     setInputCounters (state, input);
+    state.counters["same_bits"] = same_bits ? 1 : 0;
+  })->Unit (benchmark::kMillisecond);
+
+  benchmark::RegisterBenchmark ("BM_BatchedShortestPaths", [&inputs] (benchmark::State &state) {
+    const ShortestPathInput &input = shortestPathInput (inputs);
+    if (!input.error.empty ())
+    {
+      state.SkipWithError (input.error.c_str ());
+      return;
+    }
+    // Consecutive sources in turn, as many as one computation takes: neighbours in the
+    // breadth-first numbering, as GeodesicFPS batches nearby points.
+    std::vector<std::vector<GeodesicGraph::Index>> batches;
+    for (std::size_t first = 0; first < input.sources.size (); first += BatchedShortestPaths::kSources)
+      batches.emplace_back (input.sources.begin () + static_cast<std::ptrdiff_t> (first),
+                            input.sources.begin () + static_cast<std::ptrdiff_t> (
+                                std::min (input.sources.size (), first + BatchedShortestPaths::kSources)));
+    BatchedShortestPaths batched (input.component);
+    // Outside the timing: the distances of every source are Dijkstra's, bit for bit.
+    ShortestPathSearch search (input.component);
+    std::vector<float> dijkstra;
+    bool same_bits = true;
+    std::size_t sweeps = 0;
+    for (const auto &batch : batches)
+    {
+      batched.compute (batch);
+      sweeps += batched.getNumberOfSweeps ();
+      for (std::size_t lane = 0; lane < batch.size (); ++lane)
+      {
+        search.distancesFrom (batch[lane], dijkstra);
+        for (GeodesicGraph::Index v = 0; v < dijkstra.size (); ++v)
+        {
+          const float ours = batched.distance (static_cast<int> (lane), v);
+          same_bits = same_bits && std::memcmp (&ours, &dijkstra[v], sizeof (float)) == 0;
+        }
+      }
+    }
+    static std::size_t next = 0;
+    for (auto _ : state)
+    {
+      batched.compute (batches[next]);
+      benchmark::DoNotOptimize (batched);
+      next = (next + 1) % batches.size ();
+    }
+    setInputCounters (state, input);
+    state.counters["batch_sources"] = BatchedShortestPaths::kSources;
+    state.counters["sweeps_per_batch"] = static_cast<double> (sweeps) / static_cast<double> (batches.size ());
     state.counters["same_bits"] = same_bits ? 1 : 0;
   })->Unit (benchmark::kMillisecond);
 

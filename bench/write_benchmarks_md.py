@@ -158,6 +158,14 @@ def shortest_path_section(cases, signature):
                 ("BM_ShortestPaths", "ShortestPathSearch::distancesFrom (ours), buffers kept from run to run", ours),
                 ("BM_BoostDijkstra", "boost::dijkstra_shortest_paths on an adjacency_list, maps allocated by each "
                                      "call (the tests' oracle, test/boost_dijkstra_oracle.h)", boost)]]
+    batched = case_or_none(cases, "BM_BatchedShortestPaths")
+    if batched:
+        sources = batched["batch_sources"]
+        rows.append(("`BM_BatchedShortestPaths`",
+                     f"BatchedShortestPaths::compute (ours, used for the signature's rows): {sources:.0f} of the "
+                     f"sources at once, consecutive ones in turn; per source", seconds(batched["real_s"] / sources),
+                     seconds(batched["cpu_s"] / sources), seconds(256 / sources * batched["cpu_s"]),
+                     runs_note(batched)))
     lines = [
         "## Shortest paths against Boost",
         "",
@@ -174,6 +182,10 @@ def shortest_path_section(cases, signature):
         f"Same distances bit for bit from all {boost['sources']:.0f} sources: "
         + ("yes" if boost.get("same_bits") == 1 else "**NO**") + ".",
     ]
+    if batched:
+        lines[-1] += (f" Batched, per source: {ours['cpu_s'] * batched['batch_sources'] / batched['cpu_s']:.2f} × "
+                      f"faster than ours one by one (CPU), after {batched['sweeps_per_batch']:.1f} sweeps per batch; "
+                      "the same distances bit for bit: " + ("yes" if batched.get("same_bits") == 1 else "**NO**") + ".")
     if signature:
         lines[-1] += (f" The whole {ours['surface_points']:,.0f}-point signature (BM_Signature/30000, all cores) "
                       f"took {seconds(signature['real_s'])}, {seconds(signature['cpu_s'])} CPU.")
@@ -334,7 +346,7 @@ def write_plots(docs_dir, by_points, unthinned, by_reference_points, matches, pa
         series = []
         for label, key, expected in [("total", "real_s", "≈ 1 (FPS + GDM dominates)"),
                                      ("total, CPU of all threads", "cpu_s", "≈ 1 (as total)"),
-                                     ("FPS + GDM", "fps_gdm_s", "≈ 1 (one Dijkstra per reference point)"),
+                                     ("FPS + GDM", "fps_gdm_s", "≈ 1 (one shortest-path run per reference point)"),
                                      ("histograms", "histograms_s", "≈ 2 (N rows of N distances)")]:
             ys = [c[key] for _, c in by_reference_points]
             slope = slope_text(ns, ys)

@@ -1,5 +1,6 @@
 #include <pcl_isomatch/batched_shortest_paths.h>
 #include <pcl_isomatch/geodesic_fps.h>
+#include <pcl_isomatch/huge_pages.h>
 #include <pcl_isomatch/shortest_path_search.h>
 
 #include <pcl/console/print.h>
@@ -183,7 +184,10 @@ GeodesicFPS::computeRows (std::vector<pcl::index_t> &reference_indices, Eigen::M
   // The rows fill the columns of the component's vertices; no pass over the whole matrix
   // before them, which would also take its page faults on this thread alone.
   if (surface_distances)
+  {
     surface_distances->resize (reference_points_, static_cast<Eigen::Index> (vertices));
+    detail::adviseHugePages (surface_distances->data (), sizeof (float) * static_cast<std::size_t> (surface_distances->size ()));
+  }
   gdm = sampleWithGDM (component, vertex_of, chosen, surface_distances);
   // Vertices of the other components stay unreachable.
   if (surface_distances && dropped_vertices_ > 0)

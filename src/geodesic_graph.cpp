@@ -1,4 +1,5 @@
 #include <pcl_isomatch/geodesic_graph.h>
+#include <pcl_isomatch/huge_pages.h>
 #include <pcl_isomatch/shortest_path_search.h>
 
 #include <pcl/console/print.h>
@@ -66,7 +67,8 @@ GeodesicGraph::fromEdges (std::size_t vertices, const std::vector<Edge> &edges,
   }
   for (std::size_t v = 0; v < vertices; ++v)
     offsets[v + 1] += offsets[v];
-  std::vector<Arc> arcs (offsets[vertices]);
+  std::vector<Arc> arcs;
+  detail::assignOnHugePages (arcs, offsets[vertices], Arc{});
   std::vector<Index> next (offsets.begin (), offsets.end () - 1);
   for (std::size_t e = 0; e < edges.size (); ++e)
   {
@@ -100,7 +102,8 @@ GeodesicGraph::inducedSubgraph (const std::vector<Index> &vertices) const
   std::size_t degrees = 0;
   for (const Index v : vertices)
     degrees += offsets_[v + 1] - offsets_[v];
-  std::vector<Arc> arcs (degrees);
+  std::vector<Arc> arcs;
+  detail::assignOnHugePages (arcs, degrees, Arc{});
   // Every arc is written, and the next one overwrites it unless its target is listed: no branch
   // per arc.
   std::size_t kept = 0;

@@ -1,5 +1,7 @@
 #include "sweep_kernels.h"
 
+#include <pcl_isomatch/huge_pages.h>
+
 #include <algorithm>
 #include <cstring>
 #include <limits>
@@ -100,7 +102,7 @@ sweepShortestPaths (const GeodesicGraph &graph, const std::vector<Index> &source
                     std::vector<std::uint8_t> &stale, InstructionSet set)
 {
   const std::size_t vertices = graph.getNumberOfVertices ();
-  labels.assign (vertices * kSweepLanes, std::numeric_limits<float>::infinity ());
+  assignOnHugePages (labels, vertices * kSweepLanes, std::numeric_limits<float>::infinity ());
   stale.assign (vertices, 0);
   for (std::size_t lane = 0; lane < sources.size (); ++lane)
   {

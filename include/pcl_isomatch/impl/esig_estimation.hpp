@@ -1,6 +1,7 @@
 #pragma once
 
 #include <pcl_isomatch/esig_estimation.h>
+#include <pcl_isomatch/huge_pages.h>
 #include <pcl_isomatch/uniform_grid.h>
 
 #include <pcl/common/point_tests.h>
@@ -247,6 +248,9 @@ ESIGEstimation<PointInT, PointNT>::findIntersectingSpheres (const std::vector<Ei
     std::vector<Index> neighbours;
     std::vector<float> squared_distances;
     std::vector<CandidateEdge> &found = block_edges[block];
+    // About half an eSIG vertex's 20-odd arcs are found from it: room for that many at once.
+    found.reserve (12 * (n / blocks + 1));
+    detail::adviseHugePages (found.data (), found.capacity () * sizeof (CandidateEdge));
     for (std::size_t i = n * block / blocks; i < n * (block + 1) / blocks; ++i)
     {
       // Unsearchable points keep a zero normal, so this skips them too.
@@ -287,7 +291,12 @@ ESIGEstimation<PointInT, PointNT>::findIntersectingSpheres (const std::vector<Ei
                  [] (const CandidateEdge &a, const CandidateEdge &b) { return a.to < b.to; });
     }
   }
+  std::size_t total = 0;
+  for (const auto &found : block_edges)
+    total += found.size ();
   std::vector<CandidateEdge> candidates;
+  candidates.reserve (total);
+  detail::adviseHugePages (candidates.data (), total * sizeof (CandidateEdge));
   for (const auto &found : block_edges)
     candidates.insert (candidates.end (), found.begin (), found.end ());
   return candidates;
@@ -338,6 +347,8 @@ ESIGEstimation<PointInT, PointNT>::compute (GeodesicGraph &graph)
   std::vector<float> lengths;
   edges.reserve (candidates.size ());
   lengths.reserve (candidates.size ());
+  detail::adviseHugePages (edges.data (), candidates.size () * sizeof (GeodesicGraph::Edge));
+  detail::adviseHugePages (lengths.data (), candidates.size () * sizeof (float));
   for (const esig_detail::CandidateEdge &edge : candidates)
     if (edge.length <= fence)
     {

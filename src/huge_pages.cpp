@@ -1,0 +1,32 @@
+#include <pcl_isomatch/huge_pages.h>
+
+#include <cstdint>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
+namespace pcl
+{
+namespace isomatch
+{
+namespace detail
+{
+void
+adviseHugePages (const void *data, std::size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kHugePage = std::uintptr_t{1} << 21;
+  const auto begin = (reinterpret_cast<std::uintptr_t> (data) + kHugePage - 1) & ~(kHugePage - 1);
+  const auto end = (reinterpret_cast<std::uintptr_t> (data) + bytes) & ~(kHugePage - 1);
+  // Only advice: a kernel without transparent huge pages refuses it, and small pages serve.
+  if (end > begin)
+    madvise (reinterpret_cast<void *> (begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void) data;
+  (void) bytes;
+#endif
+}
+} // namespace detail
+} // namespace isomatch
+} // namespace pcl

@@ -98,11 +98,11 @@ run /usr/bin/python3 "$root/bench/scipy_assignment.py" "$results/costs" "$result
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" \
   --benchmark_filter='^BM_Retrieval' --benchmark_out="$results/retrieval.json"
 
-# One shortest-path run, ours against Boost's Dijkstra on the same eSIG, and 16 at once; the GDM on it from
-# early-stopped rows against full rows. The pairs are compared as ratios, so their repetitions
+# One shortest-path run, ours against Boost's Dijkstra on the same eSIG, and 16 at once; the GDM on it
+# alone and with the surface distances. The pairs are compared as ratios, so their repetitions
 # are interleaved: a slow spell of the machine then falls on both sides alike.
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true \
-  --benchmark_filter='^BM_(ShortestPaths|BatchedShortestPaths|BoostDijkstra|GDMRows|GDMFullRows)(/|$)' --benchmark_out="$results/shortest_paths.json"
+  --benchmark_filter='^BM_(ShortestPaths|BatchedShortestPaths|BoostDijkstra|GDM|GDMWithSurfaceDistances)(/|$)' --benchmark_out="$results/shortest_paths.json"
 
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" \
   --benchmark_filter='^BM_Signature/(10000|30000)/|^BM_SignatureReferencePoints/(64|128|256)/' \

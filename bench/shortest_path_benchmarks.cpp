@@ -1,8 +1,8 @@
 // BM_ShortestPaths and BM_BoostDijkstra: one full shortest-path run on the eSIG of the signature
 // surface, ours (ShortestPathSearch) against Boost's dijkstra_shortest_paths on the same graph.
 // BM_BatchedShortestPaths: the same sources 16 at a time (BatchedShortestPaths).
-// BM_GDMRows and BM_GDMFullRows: the GDM of N = 256 FPS points on that graph, from early-stopped
-// rows against full rows, on one thread.
+// BM_GDM and BM_GDMWithSurfaceDistances: the GDM of N = 256 FPS points on that graph, alone and
+// with every point's distances to the whole surface, on one thread.
 #include "benchmark_cases.h"
 #include "boost_dijkstra_oracle.h"
 
@@ -184,11 +184,10 @@ registerShortestPathBenchmarks (BenchmarkInputs &inputs)
     state.counters["same_bits"] = same_bits ? 1 : 0;
   })->Unit (benchmark::kMillisecond);
 
-  // GeodesicFPS::compute without surface distances stops each row once the points after its own
-  // are settled; with them every row runs to the end. Both give the same GDM. One thread, as
-  // describeCollection computes each shape's GDM.
-  for (const bool full_rows : {false, true})
-    benchmark::RegisterBenchmark (full_rows ? "BM_GDMFullRows" : "BM_GDMRows", [&inputs, full_rows] (benchmark::State &state) {
+  // GeodesicFPS::compute with and without surface distances: both give the same GDM. One thread,
+  // as describeCollection computes each shape's GDM.
+  for (const bool with_surface : {false, true})
+    benchmark::RegisterBenchmark (with_surface ? "BM_GDMWithSurfaceDistances" : "BM_GDM", [&inputs, with_surface] (benchmark::State &state) {
       const ShortestPathInput &input = shortestPathInput (inputs);
       if (!input.error.empty ())
       {
@@ -202,7 +201,7 @@ registerShortestPathBenchmarks (BenchmarkInputs &inputs)
       Eigen::MatrixXf gdm;
       DistanceRows surface_distances;
       const auto compute = [&] {
-        return full_rows ? fps.compute (references, gdm, surface_distances) : fps.compute (references, gdm);
+        return with_surface ? fps.compute (references, gdm, surface_distances) : fps.compute (references, gdm);
       };
       for (auto _ : state)
       {
@@ -215,7 +214,7 @@ registerShortestPathBenchmarks (BenchmarkInputs &inputs)
       }
       // Outside the timing: the other way gives the same GDM, bit for bit.
       const Eigen::MatrixXf timed = gdm;
-      const bool other_ok = full_rows ? fps.compute (references, gdm) : fps.compute (references, gdm, surface_distances);
+      const bool other_ok = with_surface ? fps.compute (references, gdm) : fps.compute (references, gdm, surface_distances);
       setInputCounters (state, input);
       state.counters["reference_points"] = static_cast<double> (references.size ());
       state.counters["same_bits"] = other_ok && gdm.size () == timed.size () &&

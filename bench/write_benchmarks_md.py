@@ -193,29 +193,28 @@ def shortest_path_section(cases, signature):
 
 
 def gdm_rows_lines(cases):
-    """The GDM alone from early-stopped rows against full rows, on the same graph."""
-    early, full = case_or_none(cases, "BM_GDMRows"), case_or_none(cases, "BM_GDMFullRows")
-    if not early or not full:
+    """The GDM alone against the GDM with the surface distances, on the same graph."""
+    alone, surface = case_or_none(cases, "BM_GDM"), case_or_none(cases, "BM_GDMWithSurfaceDistances")
+    if not alone or not surface:
         return []
     rows = [(f"`{name}`", what, seconds(case["real_s"]), seconds(case["cpu_s"]), runs_note(case))
             for name, what, case in [
-                ("BM_GDMRows", "GeodesicFPS::compute (references, gdm): each row stops once the points after its "
-                               "own in the row order are settled", early),
-                ("BM_GDMFullRows", "GeodesicFPS::compute (references, gdm, surface_distances): every row runs to "
-                                   "the end", full)]]
-    same = early.get("same_bits") == 1 and full.get("same_bits") == 1
+                ("BM_GDM", "GeodesicFPS::compute (references, gdm)", alone),
+                ("BM_GDMWithSurfaceDistances", "GeodesicFPS::compute (references, gdm, surface_distances): also "
+                                               "every point's distances to the whole surface, as the default "
+                                               "signature needs", surface)]]
+    same = alone.get("same_bits") == 1 and surface.get("same_bits") == 1
     return [
-        f"The GDM alone of N = {early['reference_points']:.0f} farthest points on the same graph, one thread (as "
+        f"The GDM of N = {alone['reference_points']:.0f} farthest points on the same graph, one thread (as "
         "describeCollection computes it for the methods built on the GDM: the paper's variant, G2 FPS, Hamza03 "
         "and Memoli05), sampling included:",
         "",
         table(["Case", "What", "Median", "CPU", "Runs"], rows),
         "",
-        f"Full rows / early-stopped rows: {full['real_s'] / early['real_s']:.2f} × wall clock, "
-        f"{full['cpu_s'] / early['cpu_s']:.2f} × CPU. The same GDM bit for bit: " + ("yes" if same else "**NO**") + ".",
+        f"With surface distances / alone: {surface['real_s'] / alone['real_s']:.2f} × wall clock, "
+        f"{surface['cpu_s'] / alone['cpu_s']:.2f} × CPU. The same GDM bit for bit: " + ("yes" if same else "**NO**") + ".",
         "",
     ]
-
 
 def cache_note(cached):
     """How the run got the signatures it matches, which it computes outside the timings."""

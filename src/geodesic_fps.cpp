@@ -6,12 +6,10 @@
 #include <pcl/console/print.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cstdint>
 #include <limits>
 #include <numeric>
 #include <random>
-#include <thread>
 #include <utility>
 
 namespace pcl
@@ -205,104 +203,70 @@ GeodesicFPS::sampleWithGDM (const GeodesicGraph &component, const std::vector<In
                             std::vector<Index> &chosen, DistanceRows *surface_distances) const
 {
   const auto n = static_cast<Eigen::Index> (chosen.size ());
-  Eigen::MatrixXf gdm = Eigen::MatrixXf::Zero (n, n);
-  // Rows 0 and 1 are full runs: their distances set the row order. With surface distances
-  // every row is, from BatchedShortestPaths, whose distances are Dijkstra's bit for bit, so the
-  // GDM entries are the same either way.
-  const Eigen::Index full_rows = surface_distances ? n : std::min<Eigen::Index> (n, 2);
+  // Every row runs to the end, 16 at a time: BatchedShortestPaths gives Dijkstra's distances
+  // bit for bit, and costs less per row than a Dijkstra run stopped once the row's points are
+  // settled. row_distances (i, t) is the distance from point i to point t; rows 0 and 1, kept
+  // whole, set the row order.
+  Eigen::MatrixXf row_distances (n, n);
   std::vector<std::vector<float>> ordering_rows (static_cast<std::size_t> (std::min<Eigen::Index> (n, 2)));
-  std::vector<Index> order;
-  // Without surface distances, one thread chooses the points and publishes how many are ready;
-  // meanwhile another runs rows 0 and 1, and the choosing thread joins the rows when done.
-  // Every entry is written by the one row that owns it, so neither the thread count nor the
-  // schedule changes the result.
-  std::atomic<std::size_t> ready (0);
-  std::atomic<Eigen::Index> next_full_row (0), next_position (2);
   std::vector<std::vector<Index>> batches;
+  std::vector<Index> order;
+  Eigen::MatrixXf gdm (n, n);
 #pragma omp parallel num_threads (threads_)
   {
-    ShortestPathSearch search (component);
-    std::vector<float> distances;
-#pragma omp single nowait
+#pragma omp single
     {
       if (method_ == SamplingMethod::FARTHEST_POINT)
-        farthestPointSampling (search, vertex_of, chosen, ready);
-      else
       {
-        uniformSampling (vertex_of, chosen);
-        ready.store (chosen.size (), std::memory_order_release);
+        ShortestPathSearch search (component);
+        farthestPointSampling (search, vertex_of, chosen);
       }
-    }
-    if (surface_distances)
-    {
-      // Every row runs to the end, 16 at a time: the batches group nearby points, so they wait
-      // for the choice of all of them.
-#pragma omp barrier
-#pragma omp single
+      else
+        uniformSampling (vertex_of, chosen);
+      // The batches group nearby points, so they wait for the choice of all of them.
       batches = nearbyBatches (component, chosen);
-      BatchedShortestPaths batch (component);
-      std::vector<Index> sources;
+    }
+    BatchedShortestPaths batch (component);
+    std::vector<Index> sources;
 #pragma omp for schedule (dynamic, 1)
-      for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t> (batches.size ()); ++b)
+    for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t> (batches.size ()); ++b)
+    {
+      const std::vector<Index> &rows = batches[static_cast<std::size_t> (b)];
+      sources.clear ();
+      for (const Index i : rows)
+        sources.push_back (chosen[i]);
+      batch.compute (sources);
+      for (std::size_t lane = 0; lane < rows.size (); ++lane)
       {
-        const std::vector<Index> &rows = batches[static_cast<std::size_t> (b)];
-        sources.clear ();
-        for (const Index j : rows)
-          sources.push_back (chosen[j]);
-        batch.compute (sources);
-        for (std::size_t lane = 0; lane < rows.size (); ++lane)
+        const auto distanceTo = [&batch, lane] (Index v) { return batch.distance (static_cast<int> (lane), v); };
+        for (Eigen::Index t = 0; t < n; ++t)
+          row_distances (rows[lane], t) = distanceTo (chosen[t]);
+        if (surface_distances)
         {
           // Back to the input graph's numbering.
           float *surface_row = surface_distances->row (rows[lane]).data ();
           for (Index v = 0; v < vertex_of.size (); ++v)
-            surface_row[vertex_of[v]] = batch.distance (static_cast<int> (lane), v);
-          if (rows[lane] < 2)
-          {
-            std::vector<float> &ordering_row = ordering_rows[rows[lane]];
-            ordering_row.resize (vertex_of.size ());
-            for (Index v = 0; v < vertex_of.size (); ++v)
-              ordering_row[v] = batch.distance (static_cast<int> (lane), v);
-          }
+            surface_row[vertex_of[v]] = distanceTo (v);
+        }
+        if (rows[lane] < 2)
+        {
+          std::vector<float> &ordering_row = ordering_rows[rows[lane]];
+          ordering_row.resize (vertex_of.size ());
+          for (Index v = 0; v < vertex_of.size (); ++v)
+            ordering_row[v] = distanceTo (v);
         }
       }
     }
-    else
-    {
-      for (Eigen::Index j = next_full_row++; j < full_rows; j = next_full_row++)
-      {
-        while (ready.load (std::memory_order_acquire) <= static_cast<std::size_t> (j))
-          std::this_thread::yield ();
-        search.distancesFrom (chosen[j], ordering_rows[static_cast<std::size_t> (j)]);
-      }
-    }
-#pragma omp barrier
 #pragma omp single
     order = rowOrder (ordering_rows, chosen);
-    // The entries the full rows own, read once every point is chosen.
+    // Entry (s, t) and (t, s) from the row of whichever of s and t comes first in the order.
 #pragma omp for schedule (dynamic, 8)
-    for (Eigen::Index k = 0; k < full_rows; ++k)
+    for (Eigen::Index k = 0; k < n; ++k)
     {
       const Index s = order[k];
+      gdm (s, s) = 0.f;
       for (Eigen::Index l = k + 1; l < n; ++l)
-      {
-        const Index t = order[l];
-        gdm (s, t) = gdm (t, s) = s < 2 ? ordering_rows[s][chosen[t]] : (*surface_distances) (s, vertex_of[chosen[t]]);
-      }
-    }
-    // Without surface distances, the other rows stop as soon as the points after their own in
-    // the row order are settled.
-    if (!surface_distances)
-    {
-      std::vector<Index> later;
-      for (Eigen::Index k = next_position++; k + 1 < n; k = next_position++)
-      {
-        later.clear ();
-        for (Eigen::Index l = k + 1; l < n; ++l)
-          later.push_back (chosen[order[l]]);
-        search.distancesTo (chosen[order[k]], later, distances);
-        for (Eigen::Index l = k + 1; l < n; ++l)
-          gdm (order[k], order[l]) = gdm (order[l], order[k]) = distances[l - k - 1];
-      }
+        gdm (s, order[l]) = gdm (order[l], s) = row_distances (s, order[l]);
     }
   }
   return gdm;
@@ -325,7 +289,7 @@ GeodesicFPS::rowOrder (const std::vector<std::vector<float>> &ordering_rows, con
 
 void
 GeodesicFPS::farthestPointSampling (ShortestPathSearch &search, const std::vector<Index> &vertex_of,
-                                    std::vector<Index> &chosen, std::atomic<std::size_t> &ready) const
+                                    std::vector<Index> &chosen) const
 {
   std::vector<bool> picked (vertex_of.size (), false);
   std::vector<float> field;
@@ -333,7 +297,6 @@ GeodesicFPS::farthestPointSampling (ShortestPathSearch &search, const std::vecto
   // farthest from it, picked below as the second point, is the other end.
   search.distancesFrom (0, field);
   chosen[0] = farthest (field, picked, vertex_of);
-  ready.store (1, std::memory_order_release);
   field.assign (vertex_of.size (), std::numeric_limits<float>::infinity ());
   for (std::size_t m = 1; m < chosen.size (); ++m)
   {
@@ -341,7 +304,6 @@ GeodesicFPS::farthestPointSampling (ShortestPathSearch &search, const std::vecto
     // Never pick a point twice, even where coincident samples are at distance 0.
     picked[chosen[m - 1]] = true;
     chosen[m] = farthest (field, picked, vertex_of);
-    ready.store (m + 1, std::memory_order_release);
   }
 }
 

@@ -345,7 +345,7 @@ TEST (GeodesicFPS, UniformSamplingIsUnbiased)
 
 TEST (GeodesicFPS, MatchesFullRunFarthestPointSamplingOnAnESIG)
 {
-  // Pruned field updates, early-stopped rows and the renumbered component must change nothing:
+  // Pruned field updates, batched rows and the renumbered component must change nothing:
   // the same points and the same GDM, bit for bit, as full Boost runs.
   testing::internal::CaptureStderr ();  // the patch is dropped with a warning
   const Sample fast = sample (surfaceGraph (), 60);
@@ -392,11 +392,10 @@ TEST (GeodesicFPS, FewPointsFollowTheRowOrderToo)
   testing::internal::GetCapturedStderr ();
 }
 
-TEST (GeodesicFPS, GDMIsExactWhileRowsRunBesideTheChoice)
+TEST (GeodesicFPS, GDMIsExactOnAGridForAnyThreadCount)
 {
-  // On a 200×150 grid, choosing 160 points takes long enough that the other threads run rows of
-  // the first points while the later ones are still being chosen. Every entry must still be the
-  // Manhattan distance, with and without surface distances, on 1 to 3 threads.
+  // On a 200×150 grid, 160 points make 10 batches of rows, shared among the threads. Every entry
+  // must be the Manhattan distance, with and without surface distances, on 1 to 3 threads.
   constexpr int width = 200, height = 150, points = 160;
   const auto graph = gridGraph (width, height);
   for (const bool with_surface_distances : {false, true})

@@ -8,7 +8,6 @@
 
 #include <Eigen/Core>
 
-#include <atomic>
 #include <cstddef>
 #include <vector>
 
@@ -42,24 +41,20 @@ using DistanceRows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen:
   * UNIFORM draws N distinct vertices with equal probability, seeded (std::mt19937 with its own
   * integer-range conversion, so every platform draws the same points).
   *
-  * The GDM's entries come from one Dijkstra run per reference point, each owning the entries to
-  * the points after its own in the row order: points 0 and 1 (full runs), then the others by
-  * decreasing max (d (0, ·), d (1, ·)), the larger of their distances to those two (ties: the
-  * lower point). For farthest point sampling 0 and 1 are the ends of the double sweep, so the
-  * order runs from the ends of the shape inwards, and each run stops as soon as the points after
-  * its own are settled: the later a point, the closer its remaining points, so most runs stop
-  * short of the far end of the shape. Entry (i, j) is the distance found by the run of whichever
-  * of i and j comes first in that order, and (j, i) is the same value: the matrix is exactly
-  * symmetric with a zero diagonal, in the units of the graph's edge lengths, and the same bit
-  * for bit for any number of threads. The rows run in parallel. Row i belongs to reference point
-  * i, in the order of selection.
+  * Once every point is chosen, the distances from each reference point to every vertex are
+  * computed 16 points at a time by BatchedShortestPaths, for batches of points that lie near one
+  * another; its distances are Dijkstra's bit for bit, and the rows run in parallel. Entry (i, j)
+  * is the distance found from whichever of i and j comes first in the row order, points 0 and 1
+  * then the others by decreasing max (d (0, ·), d (1, ·)) (ties: the lower point), and (j, i) is
+  * the same value: the two float sums d (i → j) and d (j → i) may differ in the last bit, and
+  * the rule picks one. The matrix is exactly symmetric with a zero diagonal, in the units of the
+  * graph's edge lengths, and the same bit for bit for any number of threads. Row i belongs to
+  * reference point i, in the order of selection.
   *
-  * On request (the overload of compute () with surface distances) the rows run to the end
-  * instead, and also give the distance from each reference point to every vertex: the
-  * distribution of the geodesic distances from a point to the whole surface, not only to the
-  * other reference points. Those rows are computed 16 at a time, once every point is chosen, by
-  * BatchedShortestPaths, for batches of points that lie near one another; its distances are
-  * Dijkstra's bit for bit, so the GDM is the same either way.
+  * On request (the overload of compute () with surface distances) the distances from each
+  * reference point to every vertex are returned too: the distribution of the geodesic distances
+  * from a point to the whole surface, not only to the other reference points. The GDM is the
+  * same bit for bit either way.
   *
   * Geodesics are finite only within a connected component: when the graph has several, the
   * largest one (ties: the one holding the lowest vertex) is sampled, the others are dropped
@@ -201,11 +196,10 @@ class GeodesicFPS
     computeRows (std::vector<pcl::index_t> &reference_indices, Eigen::MatrixXf &gdm,
                  DistanceRows *surface_distances);
 
-    /** \brief Farthest points, ties broken by the lowest vertex of the input graph; publishes
-      * in \a ready how many points are chosen. */
+    /** \brief Farthest points, ties broken by the lowest vertex of the input graph. */
     void
     farthestPointSampling (ShortestPathSearch &search, const std::vector<Index> &vertex_of,
-                           std::vector<Index> &chosen, std::atomic<std::size_t> &ready) const;
+                           std::vector<Index> &chosen) const;
 
     /** \brief A uniform draw of distinct vertices of the component. */
     void

@@ -85,16 +85,16 @@ nearbyBatches (const GeodesicGraph &graph, const std::vector<Index> &chosen)
         region[arc->target] = region[queue[head]];
         queue.push_back (arc->target);
       }
-  std::vector<std::vector<Index>> touching (points);
+  // Which regions touch, as a bit matrix: one pass over the arcs, no lists to sort.
+  std::vector<bool> touches (points * points, false);
   for (const Index v : queue)
     for (auto arc = graph.arcsBegin (v); arc != graph.arcsEnd (v); ++arc)
-      if (region[arc->target] != region[v])
-        touching[region[v]].push_back (region[arc->target]);
-  for (auto &neighbours : touching)
-  {
-    std::sort (neighbours.begin (), neighbours.end ());
-    neighbours.erase (std::unique (neighbours.begin (), neighbours.end ()), neighbours.end ());
-  }
+      touches[region[v] * points + region[arc->target]] = true;
+  std::vector<std::vector<Index>> touching (points);
+  for (std::size_t p = 0; p < points; ++p)
+    for (std::size_t q = 0; q < points; ++q)
+      if (q != p && touches[p * points + q])
+        touching[p].push_back (static_cast<Index> (q));
 
   std::vector<std::vector<Index>> batches;
   std::vector<bool> batched (points, false);

@@ -85,16 +85,33 @@ nearbyBatches (const GeodesicGraph &graph, const std::vector<Index> &chosen)
         region[arc->target] = region[queue[head]];
         queue.push_back (arc->target);
       }
-  // Which regions touch, as a bit matrix: one pass over the arcs, no lists to sort.
-  std::vector<bool> touches (points * points, false);
+  // Which regions touch: the vertices region by region (a counting sort), each neighbouring
+  // region listed once per region thanks to a stamp, so the cost follows the arcs, not N².
+  std::vector<std::size_t> first (points + 1, 0);
   for (const Index v : queue)
-    for (auto arc = graph.arcsBegin (v); arc != graph.arcsEnd (v); ++arc)
-      touches[region[v] * points + region[arc->target]] = true;
+    ++first[region[v] + 1];
+  std::partial_sum (first.begin (), first.end (), first.begin ());
+  std::vector<Index> by_region (queue.size ());
+  std::vector<std::size_t> next (first.begin (), first.end () - 1);
+  for (const Index v : queue)
+    by_region[next[region[v]]++] = v;
   std::vector<std::vector<Index>> touching (points);
-  for (std::size_t p = 0; p < points; ++p)
-    for (std::size_t q = 0; q < points; ++q)
-      if (q != p && touches[p * points + q])
-        touching[p].push_back (static_cast<Index> (q));
+  std::vector<Index> listed_for (points, kNoPoint);
+  for (Index p = 0; p < points; ++p)
+  {
+    listed_for[p] = p;
+    for (std::size_t k = first[p]; k < first[p + 1]; ++k)
+      for (auto arc = graph.arcsBegin (by_region[k]); arc != graph.arcsEnd (by_region[k]); ++arc)
+      {
+        const Index q = region[arc->target];
+        if (listed_for[q] != p)
+        {
+          listed_for[q] = p;
+          touching[p].push_back (q);
+        }
+      }
+    std::sort (touching[p].begin (), touching[p].end ());
+  }
 
   std::vector<std::vector<Index>> batches;
   std::vector<bool> batched (points, false);
@@ -207,7 +224,7 @@ GeodesicFPS::sampleWithGDM (const GeodesicGraph &component, const std::vector<In
   // bit for bit, and costs less per row than a Dijkstra run stopped once the row's points are
   // settled. row_distances (i, t) is the distance from point i to point t; rows 0 and 1, kept
   // whole, set the row order.
-  Eigen::MatrixXf row_distances (n, n);
+  DistanceRows row_distances (n, n);
   std::vector<std::vector<float>> ordering_rows (static_cast<std::size_t> (std::min<Eigen::Index> (n, 2)));
   std::vector<std::vector<Index>> batches;
   std::vector<Index> order;

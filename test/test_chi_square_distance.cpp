@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 
 #include <random>
 #include <vector>
@@ -143,12 +144,16 @@ TEST (ChiSquareCostMatrix, OneMatrixReusedForPairsOfEveryShapeKeepsTheBits)
   std::mt19937 rng (21);
   CostMatrix cost;
   int pair = 0;
+  // Equal shapes in a row keep the matrix's storage, filled with NaN in between so that an entry
+  // left unwritten shows; 64 × 37 has a column tail past the vector width.
   for (const auto &size : {std::pair<int, int> (64, 64), std::pair<int, int> (5, 130), std::pair<int, int> (100, 37),
-                           std::pair<int, int> (1, 1), std::pair<int, int> (64, 64)})
+                           std::pair<int, int> (1, 1), std::pair<int, int> (64, 37), std::pair<int, int> (64, 37),
+                           std::pair<int, int> (64, 64)})
   {
     const bool counts = pair++ % 2 == 0;
     const SignatureMatrix x = counts ? countHistograms (size.first, 16, rng) : randomHistograms (size.first, 16, rng);
     const SignatureMatrix y = counts ? countHistograms (size.second, 16, rng) : randomHistograms (size.second, 16, rng);
+    cost.fill (std::numeric_limits<float>::quiet_NaN ());
     chiSquareCostMatrix (x, y, cost);
     ASSERT_EQ (cost.rows (), x.rows ());
     ASSERT_EQ (cost.cols (), y.rows ());

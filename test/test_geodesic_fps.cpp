@@ -394,28 +394,31 @@ TEST (GeodesicFPS, FewPointsFollowTheRowOrderToo)
 
 TEST (GeodesicFPS, GDMIsExactOnAGridForAnyThreadCount)
 {
-  // On a 200×150 grid, 160 points make 10 batches of rows, shared among the threads. Every entry
-  // must be the Manhattan distance, with and without surface distances, on 1 to 3 threads.
-  constexpr int width = 200, height = 150, points = 160;
+  // On a 200×150 grid, 160 points make 10 batches of rows, shared among the threads, and 37 points
+  // a last batch of 5. Every entry must be the Manhattan distance, with and without surface
+  // distances, on 1 to 3 threads.
+  constexpr int width = 200, height = 150;
   const auto graph = gridGraph (width, height);
-  for (const bool with_surface_distances : {false, true})
-    for (const unsigned threads : {1u, 2u, 3u})
-    {
-      GeodesicFPS fps;
-      fps.setInputGraph (graph);
-      fps.setNumberOfReferencePoints (points);
-      fps.setNumberOfThreads (threads);
-      std::vector<pcl::index_t> r;
-      Eigen::MatrixXf gdm;
-      pcl::isomatch::DistanceRows surface;
-      ASSERT_TRUE (with_surface_distances ? fps.compute (r, gdm, surface) : fps.compute (r, gdm));
-      int wrong = 0;
-      for (int i = 0; i < points; ++i)
-        for (int j = 0; j < points; ++j)
-          wrong += gdm (i, j) != static_cast<float> (std::abs (r[i] % width - r[j] % width) +
-                                                      std::abs (r[i] / width - r[j] / width));
-      EXPECT_EQ (wrong, 0) << threads << " threads, surface distances " << with_surface_distances;
-    }
+  for (const int points : {160, 37})
+    for (const bool with_surface_distances : {false, true})
+      for (const unsigned threads : {1u, 2u, 3u})
+      {
+        GeodesicFPS fps;
+        fps.setInputGraph (graph);
+        fps.setNumberOfReferencePoints (points);
+        fps.setNumberOfThreads (threads);
+        std::vector<pcl::index_t> r;
+        Eigen::MatrixXf gdm;
+        pcl::isomatch::DistanceRows surface;
+        ASSERT_TRUE (with_surface_distances ? fps.compute (r, gdm, surface) : fps.compute (r, gdm));
+        int wrong = 0;
+        for (int i = 0; i < points; ++i)
+          for (int j = 0; j < points; ++j)
+            wrong += gdm (i, j) != static_cast<float> (std::abs (r[i] % width - r[j] % width) +
+                                                        std::abs (r[i] / width - r[j] / width));
+        EXPECT_EQ (wrong, 0) << points << " points, " << threads << " threads, surface distances "
+                             << with_surface_distances;
+      }
 }
 
 TEST (GeodesicFPS, ResultsAreTheSameForAnyThreadCount)

@@ -38,8 +38,8 @@ CostMatrix
 chiSquareCostMatrix (const SignatureMatrix &x, const SignatureMatrix &y);
 
 /** \brief The same cost matrix, written into \a cost, which is resized only when its shape
-  * differs: a loop that passes the same matrix allocates nothing after its first pass (the
-  * working memory is kept per thread, as the assignment solver's is).
+  * differs: a loop that passes the same matrix reuses its storage, and the large working memory
+  * is kept per thread (as the assignment solver's is), so such a loop takes no fresh pages.
   * \param[in] x the first signature, N_x × B
   * \param[in] y the second signature, N_y × B; precondition: y.cols () == x.cols ()
   * \param[out] cost the N_x × N_y cost matrix

@@ -290,16 +290,17 @@ def write_plots(docs_dir, by_points, unthinned, by_reference_points, matches, pa
         unthinned_family = [(a, c) for a, c in by_points if c.get("graph_points", a) >= a]
         thinned_family = [(a, c) for a, c in by_points if c.get("graph_points", a) < a]
         fits = [(unthinned_family, "default, P ≤ M",
-                 [("total", "real_s", "≈ 1 (N·P log P Dijkstra + P log P k-NN)")]),
+                 [("total", "real_s", "> 1 (as FPS + GDM without thinning)")]),
                 (thinned_family, "default, P > M",
                  [("total", "real_s", "< 1 (O(P) thinning + the fixed M-point graph)"),
                   ("eSIG (thinning + k-NN + graph)", "esig_s", "→ 1 (O(P) thinning + the fixed M-point eSIG)"),
                   ("FPS + GDM", "fps_gdm_s", "≈ 0 (the graph has M points whatever P)")]),
                 (unthinned, "no thinning",
-                 [("total", "real_s", "≈ 1 (N·P log P Dijkstra + P log P k-NN)"),
-                  ("total, CPU of all threads", "cpu_s", "≈ 1 (as total)"),
+                 [("total", "real_s", "> 1 (FPS + GDM dominates)"),
+                  ("total, CPU of all threads", "cpu_s", "> 1 (as total)"),
                   ("eSIG (k-NN + graph)", "esig_s", "≈ 1 (P log P)"),
-                  ("FPS + GDM", "fps_gdm_s", "≈ 1 (N Dijkstras, each P log P)")])]
+                  ("FPS + GDM", "fps_gdm_s", "> 1 (N/16 batches of sweeps over P vertices, "
+                                                             "and a larger graph needs more sweeps)")])]
         for family_cases, family_name, quantities in fits:
             for label, key, expected in quantities:
                 if len(family_cases) >= 2:
@@ -345,7 +346,8 @@ def write_plots(docs_dir, by_points, unthinned, by_reference_points, matches, pa
         series = []
         for label, key, expected in [("total", "real_s", "≈ 1 (FPS + GDM dominates)"),
                                      ("total, CPU of all threads", "cpu_s", "≈ 1 (as total)"),
-                                     ("FPS + GDM", "fps_gdm_s", "≈ 1 (one shortest-path run per reference point)"),
+                                     ("FPS + GDM", "fps_gdm_s", "≤ 1 (N/16 batches; as N grows a batch's points lie "
+                                                      "closer together and need fewer sweeps)"),
                                      ("histograms", "histograms_s", "≈ 2 (N rows of N distances)")]:
             ys = [c[key] for _, c in by_reference_points]
             slope = slope_text(ns, ys)

@@ -147,7 +147,7 @@ const ChiSquareKernels kKernelsBaseline{chiSquareCostMatrixBaseline};
 #ifdef PCL_ISOMATCH_X86_DISPATCH
 PCL_ISOMATCH_TARGET_AVX2 void
 chiSquareCostMatrixAvx2 (const BinGroups &x, const float *y_by_bin, int columns, float *cost,
-                             std::vector<float> &terms)
+                         std::vector<float> &terms)
 {
   chiSquareCostMatrix<32> (x, y_by_bin, columns, cost, terms);
 }
@@ -155,7 +155,7 @@ const ChiSquareKernels kKernelsAvx2{chiSquareCostMatrixAvx2};
 
 PCL_ISOMATCH_TARGET_AVX512 void
 chiSquareCostMatrixAvx512 (const BinGroups &x, const float *y_by_bin, int columns, float *cost,
-                             std::vector<float> &terms)
+                           std::vector<float> &terms)
 {
   chiSquareCostMatrix<64> (x, y_by_bin, columns, cost, terms);
 }

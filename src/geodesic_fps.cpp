@@ -222,10 +222,9 @@ GeodesicFPS::sampleWithGDM (const GeodesicGraph &component, const std::vector<In
   const auto n = static_cast<Eigen::Index> (chosen.size ());
   // Every row runs to the end, 16 at a time: BatchedShortestPaths gives Dijkstra's distances
   // bit for bit, and costs less per row than a Dijkstra run stopped once the row's points are
-  // settled. row_distances (i, t) is the distance from point i to point t; rows 0 and 1, kept
-  // whole, set the row order.
+  // settled. row_distances (i, t) is the distance from point i to point t; rows 0 and 1 set the
+  // row order.
   DistanceRows row_distances (n, n);
-  std::vector<std::vector<float>> ordering_rows (static_cast<std::size_t> (std::min<Eigen::Index> (n, 2)));
   std::vector<std::vector<Index>> batches;
   std::vector<Index> order;
   Eigen::MatrixXf gdm (n, n);
@@ -265,17 +264,10 @@ GeodesicFPS::sampleWithGDM (const GeodesicGraph &component, const std::vector<In
           for (Index v = 0; v < vertex_of.size (); ++v)
             surface_row[vertex_of[v]] = distanceTo (v);
         }
-        if (rows[lane] < 2)
-        {
-          std::vector<float> &ordering_row = ordering_rows[rows[lane]];
-          ordering_row.resize (vertex_of.size ());
-          for (Index v = 0; v < vertex_of.size (); ++v)
-            ordering_row[v] = distanceTo (v);
-        }
       }
     }
 #pragma omp single
-    order = rowOrder (ordering_rows, chosen);
+    order = rowOrder (row_distances);
     // Entry (s, t) and (t, s) from the row of whichever of s and t comes first in the order.
 #pragma omp for schedule (dynamic, 8)
     for (Eigen::Index k = 0; k < n; ++k)
@@ -290,13 +282,13 @@ GeodesicFPS::sampleWithGDM (const GeodesicGraph &component, const std::vector<In
 }
 
 std::vector<GeodesicFPS::Index>
-GeodesicFPS::rowOrder (const std::vector<std::vector<float>> &ordering_rows, const std::vector<Index> &chosen)
+GeodesicFPS::rowOrder (const DistanceRows &row_distances)
 {
-  std::vector<Index> order (chosen.size ());
+  std::vector<Index> order (static_cast<std::size_t> (row_distances.rows ()));
   std::iota (order.begin (), order.end (), Index{0});
-  if (chosen.size () <= 2)
+  if (order.size () <= 2)
     return order;
-  const auto key = [&] (Index s) { return std::max (ordering_rows[0][chosen[s]], ordering_rows[1][chosen[s]]); };
+  const auto key = [&] (Index s) { return std::max (row_distances (0, s), row_distances (1, s)); };
   std::sort (order.begin () + 2, order.end (), [&] (Index a, Index b) {
     const float key_a = key (a), key_b = key (b);
     return key_a > key_b || (key_a == key_b && a < b);

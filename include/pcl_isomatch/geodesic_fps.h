@@ -186,10 +186,10 @@ class GeodesicFPS
                    std::vector<Index> &chosen, DistanceRows *surface_distances) const;
 
     /** \brief The row order: points 0 and 1, then the others by decreasing max (d (0, ·),
-      * d (1, ·)) (ties: the lower point), from \a ordering_rows, the full runs from points 0 and
-      * 1 (component numbers). */
+      * d (1, ·)) (ties: the lower point), from \a row_distances (i, t), the distance from point
+      * i to point t. */
     static std::vector<Index>
-    rowOrder (const std::vector<std::vector<float>> &ordering_rows, const std::vector<Index> &chosen);
+    rowOrder (const DistanceRows &row_distances);
 
     /** \brief compute () with or without the surface distances. */
     bool

@@ -17,17 +17,26 @@ namespace detail
 void
 adviseHugePages (const void *data, std::size_t bytes);
 
-/** v.assign (size, value), with v's storage advised to use huge pages before it is touched. */
+/** Room for \a size elements in \a v, advised to use huge pages before it is touched; when v
+  * has to grow, its elements are dropped (it is meant for buffers about to be filled). */
 template <typename T>
 void
-assignOnHugePages (std::vector<T> &v, std::size_t size, const T &value)
+reserveOnHugePages (std::vector<T> &v, std::size_t size)
 {
   if (v.capacity () < size)
   {
     std::vector<T> ().swap (v);
     v.reserve (size);
-    adviseHugePages (v.data (), size * sizeof (T));
+    adviseHugePages (v.data (), v.capacity () * sizeof (T));
   }
+}
+
+/** v.assign (size, value), with v's storage advised to use huge pages before it is touched. */
+template <typename T>
+void
+assignOnHugePages (std::vector<T> &v, std::size_t size, const T &value)
+{
+  reserveOnHugePages (v, size);
   v.assign (size, value);
 }
 } // namespace detail

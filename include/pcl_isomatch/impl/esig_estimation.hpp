@@ -249,8 +249,7 @@ ESIGEstimation<PointInT, PointNT>::findIntersectingSpheres (const std::vector<Ei
     std::vector<float> squared_distances;
     std::vector<CandidateEdge> &found = block_edges[block];
     // About half an eSIG vertex's 20-odd arcs are found from it: room for that many at once.
-    found.reserve (12 * (n / blocks + 1));
-    detail::adviseHugePages (found.data (), found.capacity () * sizeof (CandidateEdge));
+    detail::reserveOnHugePages (found, 12 * (n / blocks + 1));
     for (std::size_t i = n * block / blocks; i < n * (block + 1) / blocks; ++i)
     {
       // Unsearchable points keep a zero normal, so this skips them too.
@@ -295,8 +294,7 @@ ESIGEstimation<PointInT, PointNT>::findIntersectingSpheres (const std::vector<Ei
   for (const auto &found : block_edges)
     total += found.size ();
   std::vector<CandidateEdge> candidates;
-  candidates.reserve (total);
-  detail::adviseHugePages (candidates.data (), total * sizeof (CandidateEdge));
+  detail::reserveOnHugePages (candidates, total);
   for (const auto &found : block_edges)
     candidates.insert (candidates.end (), found.begin (), found.end ());
   return candidates;
@@ -345,10 +343,8 @@ ESIGEstimation<PointInT, PointNT>::compute (GeodesicGraph &graph)
   const float fence = esig_detail::upperFence (candidates, fence_factor_);
   std::vector<GeodesicGraph::Edge> edges;
   std::vector<float> lengths;
-  edges.reserve (candidates.size ());
-  lengths.reserve (candidates.size ());
-  detail::adviseHugePages (edges.data (), candidates.size () * sizeof (GeodesicGraph::Edge));
-  detail::adviseHugePages (lengths.data (), candidates.size () * sizeof (float));
+  detail::reserveOnHugePages (edges, candidates.size ());
+  detail::reserveOnHugePages (lengths, candidates.size ());
   for (const esig_detail::CandidateEdge &edge : candidates)
     if (edge.length <= fence)
     {

@@ -27,6 +27,9 @@ target_include_directories(pcl_isomatch PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(pcl_isomatch PUBLIC cxx_std_17)
 pcl_isomatch_link_dependencies(pcl_isomatch)
+# Spectra (header only) is used by src/ alone, so the installed package does not need it.
+find_package(spectra 1.0 REQUIRED CONFIG)
+target_link_libraries(pcl_isomatch PRIVATE $<BUILD_INTERFACE:Spectra::Spectra>)
 
 if(PCL_ISOMATCH_BUILD_APPS)
   add_subdirectory(apps)

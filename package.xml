@@ -19,6 +19,9 @@
   <depend>libflann-dev</depend>
   <depend>libeigen3-dev</depend>
   <depend>libboost-graph-dev</depend>
+  <!-- Spectra's shift-invert Lanczos gives the Laplace–Beltrami eigenpairs (a build dependency:
+       header only, used by the library's sources, not by its installed headers). -->
+  <build_depend>libspectra-dev</build_depend>
 
   <test_depend>libgtest-dev</test_depend>
   <!-- LEMON's min-cost flow is the independent oracle of the assignment solver's test. -->

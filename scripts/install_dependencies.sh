@@ -7,7 +7,7 @@ set -euo pipefail
 
 packages=(
   cmake g++ make
-  libpcl-dev libflann-dev libeigen3-dev libboost-graph-dev
+  libpcl-dev libflann-dev libeigen3-dev libboost-graph-dev libspectra-dev
   libgtest-dev liblemon-dev
 )
 case "${1:-}" in

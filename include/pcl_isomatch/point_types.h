@@ -28,6 +28,54 @@ struct GDMHistogram
 
 /** \brief The bin counts for which GDMHistogram is registered and instantiated. */
 constexpr int kRegisteredBinCounts[] = {8, 16, 32, 64};
+
+/** \brief A shape's Laplace–Beltrami spectrum, ShapeDNA (Reuter et al. 2006): its K smallest
+  * non-zero eigenvalues, ascending (LaplaceBeltramiSpectrum). The field is `shapedna`;
+  * ShapeDNASpectrum<20>, <30>, <50> and <100> are registered with PCL.
+  */
+template <int Count>
+struct ShapeDNASpectrum
+{
+  static_assert (Count > 0, "a spectrum needs at least one eigenvalue");
+  float histogram[Count] = {};
+  static constexpr int
+  descriptorSize ()
+  {
+    return Count;
+  }
+};
+
+/** \brief A point's heat kernel signature at T diffusion times (Sun et al. 2009;
+  * HeatKernelSignatureEstimation). The field is `hks`; HeatKernelSignature<8> and <16> are
+  * registered with PCL.
+  */
+template <int Times>
+struct HeatKernelSignature
+{
+  static_assert (Times > 0, "a signature needs at least one time");
+  float histogram[Times] = {};
+  static constexpr int
+  descriptorSize ()
+  {
+    return Times;
+  }
+};
+
+/** \brief A point's wave kernel signature at E energies (Aubry et al. 2011;
+  * WaveKernelSignatureEstimation). The field is `wks`; WaveKernelSignature<16> and <32> are
+  * registered with PCL.
+  */
+template <int Energies>
+struct WaveKernelSignature
+{
+  static_assert (Energies > 0, "a signature needs at least one energy");
+  float histogram[Energies] = {};
+  static constexpr int
+  descriptorSize ()
+  {
+    return Energies;
+  }
+};
 } // namespace isomatch
 } // namespace pcl
 
@@ -39,3 +87,19 @@ POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<32>,
                                    (float[32], histogram, gdm_histogram))
 POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<64>,
                                    (float[64], histogram, gdm_histogram))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::ShapeDNASpectrum<20>,
+                                   (float[20], histogram, shapedna))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::ShapeDNASpectrum<30>,
+                                   (float[30], histogram, shapedna))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::ShapeDNASpectrum<50>,
+                                   (float[50], histogram, shapedna))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::ShapeDNASpectrum<100>,
+                                   (float[100], histogram, shapedna))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::HeatKernelSignature<8>,
+                                   (float[8], histogram, hks))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::HeatKernelSignature<16>,
+                                   (float[16], histogram, hks))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::WaveKernelSignature<16>,
+                                   (float[16], histogram, wks))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::WaveKernelSignature<32>,
+                                   (float[32], histogram, wks))

@@ -4,6 +4,7 @@
 #include <pcl_isomatch/mesh_io.h>
 #include <pcl_isomatch/surfel_sampling.h>
 
+#include <pcl/common/io.h>
 #include <pcl/console/parse.h>
 #include <pcl/console/print.h>
 #include <pcl/console/time.h>
@@ -31,6 +32,7 @@ printHelp (const char *program)
   print_info ("    -seed X    = seed of the random generator; equal seeds give equal clouds (default: ");
   print_value ("%u", default_seed);
   print_info (")\n");
+  print_info ("    -xyz       = write the positions only (x y z), without normals, as a scanner gives them\n");
   print_info ("    -h         = this help\n");
 }
 
@@ -51,11 +53,12 @@ main (int argc, char **argv)
     return 1;
   }
 
+  const bool positions_only = find_switch (argc, argv, "-xyz");
   std::size_t samples = default_samples;
   unsigned seed = default_seed;
   std::vector<std::string> files;
   std::string error;
-  if (!pcl::isomatch::positionalArguments (argc, argv, {"-samples", "-seed"}, files, error) ||
+  if (!pcl::isomatch::positionalArguments (argc, argv, {"-samples", "-seed"}, files, error, {"-xyz"}) ||
       !pcl::isomatch::parseOption (argc, argv, "-samples", samples, error) ||
       !pcl::isomatch::parseOption (argc, argv, "-seed", seed, error))
   {
@@ -123,7 +126,11 @@ main (int argc, char **argv)
   timer.tic ();
   print_highlight ("Saving ");
   print_value ("%s ", output.c_str ());
-  if (!pcl::isomatch::saveCloud (output, cloud, error))
+  pcl::PointCloud<pcl::PointXYZ> positions;
+  if (positions_only)
+    pcl::copyPointCloud (cloud, positions);
+  if (!(positions_only ? pcl::isomatch::saveCloud (output, positions, error)
+                       : pcl::isomatch::saveCloud (output, cloud, error)))
   {
     print_info ("\n");
     print_error ("%s\n", error.c_str ());

@@ -11,7 +11,9 @@ fi
 data=$(cd "$1" && pwd)
 shift
 cd "$(dirname "$0")/.."
-methods=${PCL_ISOMATCH_METHODS:-fps_area,fps,us,g2fps,hamza03,memoli05,g2,depth,d2,esf,area}
+methods=${PCL_ISOMATCH_METHODS:-spectral_size,spectral,shapedna_size,shapedna,shapedna20,hks,fps_area,fps,us,g2fps,hamza03,memoli05,g2,depth,d2,esf,area}
+# The bare clouds: our own sampler's 30,000 x y z points of each mesh, normals estimated.
+cloud_methods=${PCL_ISOMATCH_CLOUD_METHODS:-spectral_size,spectral,shapedna_size,shapedna,fps_area,fps}
 bash scripts/build.sh -DPCL_ISOMATCH_BUILD_TESTS=OFF > build-table1.log 2>&1 || { cat build-table1.log >&2; exit 1; }
 rm -f build-table1.log
 results=build/results
@@ -23,17 +25,21 @@ mkdir -p "$results" "$cache"
 tosca24="$results/tosca24_collection"
 bash bench/tosca24_collection.sh "$data" "$tosca24"
 
-run () { # run PROTOCOL COLLECTION
-  local protocol=$1 collection=$2
-  shift 2
+clouds="$results/tosca76_clouds_collection"
+bash bench/tosca_clouds.sh "$data" "$clouds"
+
+run () { # run PROTOCOL COLLECTION METHODS
+  local protocol=$1 collection=$2 chosen=$3
+  shift 3
   echo "== $protocol"
-  local command=(build/apps/pcl_isomatch_retrieval "$collection" "$results/$protocol" -methods "$methods"
+  local command=(build/apps/pcl_isomatch_retrieval "$collection" "$results/$protocol" -methods "$chosen"
                  -cache "$cache" "$@")
   echo "${command[*]}" | sed "s|$data|DATA_DIR|g; s|$PWD/||g" > "$results/$protocol.command"
   "${command[@]}" 2>&1 | grep -v "GeodesicFPS::compute" | tee "$results/$protocol.log"
 }
-run tosca76 "$data" "$@"
-run tosca24 "$tosca24" "$@"
+run tosca76 "$data" "$methods" "$@"
+run tosca24 "$tosca24" "$methods" "$@"
+run tosca76_clouds "$clouds" "$cloud_methods" "$@"
 
 /usr/bin/python3 bench/write_results_md.py "$results" docs
 echo "wrote docs/RESULTS.md"

@@ -8,6 +8,8 @@ import shutil
 import subprocess
 import sys
 
+import spectral_weights
+
 # Table 1 of Ruggeri & Saupe 2008 (their 24 models), for comparison: P50, P100, BEP(=ST), RP(=FT), NN.
 PAPER = {
     "Our method FPS": (100.0, 99.1, 98.6, 97.2, 100.0),
@@ -21,7 +23,9 @@ PAPER = {
 }
 TITLES = {"fps_area": "Our method FPS + area", "fps": "Our method FPS", "us": "Our method US",
           "g2fps": "Osada02 G2 FPS", "hamza03": "Hamza03", "g2": "Osada02 G2", "d2": "Osada02 D2", "esf": "PCL ESF",
-          "area": "Surface area alone"}
+          "area": "Surface area alone", "spectral": "Spectral matching", "spectral_size": "Spectral matching + area",
+          "hks": "HKS rows alone", "shapedna": "ShapeDNA", "shapedna_size": "ShapeDNA, size kept",
+          "shapedna20": "ShapeDNA K = 20"}
 
 
 def rows(path):
@@ -186,7 +190,16 @@ def main():
            "is a tuned result, not a held-out one; *Held out* at the end scores the weight TOSCA-24 alone picks on "
            "the TOSCA-76 shapes outside it. It suits collections measured in one unit of length; where "
            "shapes come at arbitrary scales (the embedded synthetic collection scales each member by 0.5–2) "
-           "the scale-invariant *Our method FPS* is the one to use.", ""]
+           "the scale-invariant *Our method FPS* is the one to use.", "",
+           "**Spectral methods.** *ShapeDNA* is Reuter et al.'s baseline: the 50 smallest non-zero eigenvalues "
+           "of the cotangent Laplacian with lumped mass, times the area, compared by the Euclidean distance of "
+           "λᵢ / i (*size kept*: the eigenvalues as they are; *K = 20*: the 20 smallest). *Spectral matching* "
+           "keeps the paper's architecture: 128 farthest reference points, each described by its unit-area heat "
+           "kernel signature at 8 times (normalised to sum 1), compared by χ² and exact matching (*HKS rows "
+           "alone*), plus a weight times the ShapeDNA distance of the 20 smallest eigenvalues; *+ area* adds "
+           "a weight times |ln (√A₁ / √A₂)|. The weights are chosen on the even-numbered TOSCA-76 shapes "
+           "(*Weights of the spectral matching method* below). A mesh gives its own cotangent Laplacian; a "
+           "cloud, the Laplacian of local tangent-plane triangulations of at most 10,000 of its points.", ""]
     out += protocol_section(results, docs, "tosca24", "TOSCA-24 (the paper's protocol size)")
     out += ["The paper's Table 1 on its own 24 surfel models (not the same meshes) for comparison:", "",
             "| method | NN | RP | BEP | P50 | P100 |", "|---|---|---|---|---|---|"]
@@ -196,6 +209,10 @@ def main():
     out += protocol_section(results, docs, "tosca76", "TOSCA-76")
     out += area_weight_section(results, "tosca76")
     out += held_out_section(results)
+    out += spectral_weights.section(results)
+    out += protocol_section(results, docs, "tosca76_clouds",
+                            "TOSCA-76 as bare clouds (30,000 x y z points per mesh, `bench/tosca_clouds.sh`, normals "
+                            "estimated)")
     (docs / "RESULTS.md").write_text("\n".join(out) + "\n")
 
 

@@ -88,7 +88,8 @@ describeCollection (const std::vector<CollectionEntry> &entries,
         SurfaceLoadingReport loading;
         if (!loadSurface (entry.path, per_shape.surface, *points, shape_error, &loading))
           break;
-        surface = {points, loading.mesh_area, std::make_shared<ComputedSignatures> ()};
+        surface = {points, loading.mesh_area, std::make_shared<ComputedSignatures> (), loading.mesh,
+                   std::make_shared<ComputedEigenpairs> ()};
       }
       if (!methods[m]->describe (surface, descriptor, shape_error))
       {

@@ -107,7 +107,7 @@ parseOption (int argc, char **argv, const char *option, std::string &value, std:
 }
 bool
 positionalArguments (int argc, char **argv, const std::vector<std::string> &valued_options,
-                     std::vector<std::string> &files, std::string &error)
+                     std::vector<std::string> &files, std::string &error, const std::vector<std::string> &switches)
 {
   files.clear ();
   for (int i = 1; i < argc; ++i)
@@ -119,7 +119,7 @@ positionalArguments (int argc, char **argv, const std::vector<std::string> &valu
       files.push_back (word);
     else if (std::find (valued_options.begin (), valued_options.end (), word) != valued_options.end ())
       ++i;
-    else if (word != "-h")
+    else if (word != "-h" && std::find (switches.begin (), switches.end (), word) == switches.end ())
     {
       error = "unknown option '" + word + "'; see -h";
       return false;

@@ -380,9 +380,11 @@ loadMesh (const std::string &path, pcl::PolygonMesh &mesh, std::string &error)
   return true;
 }
 
+namespace
+{
+template <typename PointT>
 bool
-saveCloud (const std::string &path, const pcl::PointCloud<pcl::PointNormal> &cloud,
-           std::string &error)
+saveCloudAs (const std::string &path, const pcl::PointCloud<PointT> &cloud, std::string &error)
 {
   const std::string extension = lowercaseExtension (path);
   if (extension != ".pcd" && extension != ".ply")
@@ -404,6 +406,19 @@ saveCloud (const std::string &path, const pcl::PointCloud<pcl::PointNormal> &clo
         return pcl::io::savePLYFileBinary (temporary, cloud) == 0;
       },
       error);
+}
+} // namespace
+
+bool
+saveCloud (const std::string &path, const pcl::PointCloud<pcl::PointNormal> &cloud, std::string &error)
+{
+  return saveCloudAs (path, cloud, error);
+}
+
+bool
+saveCloud (const std::string &path, const pcl::PointCloud<pcl::PointXYZ> &cloud, std::string &error)
+{
+  return saveCloudAs (path, cloud, error);
 }
 } // namespace isomatch
 } // namespace pcl

@@ -4,12 +4,12 @@
 #include <pcl_isomatch/gromov_hausdorff.h>
 #include <pcl_isomatch/retrieval_methods.h>
 #include <pcl_isomatch/signature_pipeline.h>
-#include <pcl_isomatch/surface_area.h>
+
+#include "retrieval_method_support.h"
+#include "spectral_retrieval_methods.h"
 
 #include <pcl/common/io.h>
 #include <pcl/features/esf.h>
-
-#include <omp.h>
 
 #include <cmath>
 #include <functional>
@@ -20,6 +20,13 @@ namespace isomatch
 {
 namespace
 {
+using detail::describeArea;
+using detail::describeAreaSource;
+using detail::DescriptorDistanceMethod;
+using detail::gdmOnly;
+using detail::logSizeDifference;
+using detail::sharedSignature;
+
 // Bins of the global distributions (D2, G2, μ2): Osada et al. use 64.
 constexpr int kGlobalHistogramBins = 64;
 // Random point pairs of D2 come from this many points (Osada et al. and the paper: 1000).
@@ -30,76 +37,10 @@ constexpr int kGeodesicDistributionPoints = 1024;
 // n = 256 took several times as long for the matrix as n = 128 without a higher first tier or
 // P100, so the cheaper one.
 constexpr int kGromovHausdorffPoints = 128;
-// The neighbour whose distance sets each point's share of the surface area (estimateSurfaceArea).
-constexpr int kAreaNeighbour = 8;
 // fps_area adds this much per histogram row for each unit of |ln (√A₁ / √A₂)|. Of the weights
 // docs/RESULTS.md tabulates (bench/table1.sh, from the fps and area matrices of its run), 1.5
 // and 2 share the highest first tier on TOSCA-76, 1.5 to 2.5 on TOSCA-24: the middle of both.
 constexpr double kAreaWeightPerRow = 2.0;
-
-// A surface's size as an isometry invariant, for the methods that compare sizes: a mesh's own
-// area, else the estimate from the points.
-bool
-describeArea (const ShapeSurface &surface, double &area, std::string &error)
-{
-  area = surface.mesh_area > 0.0 ? surface.mesh_area : estimateSurfaceArea (*surface.points, kAreaNeighbour);
-  if (area > 0.0 && std::isfinite (area))
-    return true;
-  error = "its surface area is zero or cannot be estimated (fewer than " + std::to_string (kAreaNeighbour + 1) +
-          " distinct points)";
-  return false;
-}
-
-// Where describeArea takes the area from, for the descriptor cache's key.
-std::string
-describeAreaSource ()
-{
-  return "area=mesh,else_estimate_k=" + std::to_string (kAreaNeighbour);
-}
-
-// |ln (√A₁ / √A₂)|: how many e-folds of length two surfaces differ by.
-double
-logSizeDifference (double area_1, double area_2)
-{
-  return 0.5 * std::abs (std::log (area_1) - std::log (area_2));
-}
-
-// The signature of \a surface under \a parameters: taken from surface.computed when an earlier
-// method left it there, else computed (and left there for the next).
-bool
-sharedSignature (const ShapeSurface &surface, const SignatureParameters &parameters, SignatureResult &result,
-                 std::string &error)
-{
-  if (!surface.computed)
-    return computeSignature (surface.points, parameters, result, error);
-  const std::string key = describeSignatureParameters (parameters);
-  const auto found = surface.computed->find (key);
-  if (found != surface.computed->end ())
-  {
-    result = found->second;
-    return true;
-  }
-  if (!computeSignature (surface.points, parameters, result, error))
-    return false;
-  surface.computed->emplace (key, result);
-  return true;
-}
-
-// The settings of methods that use only the GDM of the reference points: the same graph and
-// points as our method, without the histograms of distances to the whole surface (which would
-// cost a full distance row per reference point) or their extras.
-SignatureParameters
-gdmOnly (SignatureParameters parameters, int reference_points)
-{
-  parameters.reference_points = reference_points;
-  parameters.histogram_source = HistogramSource::REFERENCE_POINTS;
-  parameters.histogram_range = HistogramRange::MAXIMUM;
-  parameters.local_bins = 0;
-  parameters.centrality_classes = 0;
-  parameters.spectrum_values = 0;
-  parameters.threads = 1;
-  return parameters;
-}
 
 // Ruggeri & Saupe: one histogram per GDM row, compared by χ² and exact matching. With an area
 // weight the descriptor carries the surface area in an extra last row ({A, 0, …}), and
@@ -176,38 +117,6 @@ private:
   std::string name_, title_;
   SignatureParameters parameters_;
   double area_weight_;
-};
-
-// One descriptor per shape, compared pair by pair by a symmetric distance.
-class DescriptorDistanceMethod : public RetrievalMethod
-{
-public:
-  using Distance = std::function<double (const SignatureMatrix &, const SignatureMatrix &)>;
-  DescriptorDistanceMethod (Distance distance) : distance_ (std::move (distance)) {}
-
-  bool
-  dissimilarityMatrix (const std::vector<SignatureMatrix> &descriptors, int threads,
-                       Eigen::MatrixXd &dissimilarity, std::string &error) const override
-  {
-    const auto count = static_cast<Eigen::Index> (descriptors.size ());
-    for (const auto &d : descriptors)
-      if (d.size () != descriptors.front ().size ())
-      {
-        error = getName () + " descriptors differ in size; delete the cache folder and run again";
-        return false;
-      }
-    dissimilarity = Eigen::MatrixXd::Zero (count, count);
-#pragma omp parallel for num_threads (threads > 0 ? threads : omp_get_num_procs ()) schedule (dynamic, 1)
-    for (Eigen::Index i = 0; i < count; ++i)
-      for (Eigen::Index j = i + 1; j < count; ++j)
-        dissimilarity (i, j) = distance_ (descriptors[static_cast<std::size_t> (i)],
-                                          descriptors[static_cast<std::size_t> (j)]);
-    dissimilarity.triangularView<Eigen::StrictlyLower> () = dissimilarity.transpose ();
-    return true;
-  }
-
-private:
-  Distance distance_;
 };
 
 class D2Method : public DescriptorDistanceMethod
@@ -389,7 +298,10 @@ public:
 std::vector<std::string>
 retrievalMethodNames ()
 {
-  return {"fps", "us", "g2fps", "hamza03", "memoli05", "g2", "depth", "d2", "esf", "fps_area", "area"};
+  std::vector<std::string> names = {"fps", "us", "g2fps", "hamza03", "memoli05", "g2", "depth", "d2", "esf", "fps_area", "area"};
+  for (const std::string &name : detail::spectralRetrievalMethodNames ())
+    names.push_back (name);
+  return names;
 }
 
 RetrievalMethod::Ptr
@@ -422,6 +334,8 @@ makeRetrievalMethod (const std::string &name, const SignatureOptions &options, s
     return std::make_shared<D2Method> (options.signature.seed);
   if (name == "esf")
     return std::make_shared<ESFMethod> ();
+  if (auto spectral = detail::makeSpectralRetrievalMethod (name, options))
+    return spectral;
   std::string known;
   for (const auto &n : retrievalMethodNames ())
     known += (known.empty () ? "" : ",") + n;

@@ -148,6 +148,7 @@ sampleMesh (const std::string &path, const SurfaceLoadingOptions &options,
   }
   report.sampling_seconds = secondsSince (start);
   report.mesh_area = sampling.getSurfaceArea ();
+  report.mesh = mesh;
   return true;
 }
 

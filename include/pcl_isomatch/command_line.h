@@ -38,11 +38,12 @@ parseOption (int argc, char **argv, const char *option, std::string &value, std:
   * \param[in] valued_options the options that take a value ("-n"), whose value is skipped
   * \param[out] files the remaining arguments, in order
   * \param[out] error one line naming the unknown option, set when false is returned
-  * A lone "-h" is accepted as a switch.
+  * \param[in] switches the options that take no value ("-xyz"); a lone "-h" is always one
   */
 bool
 positionalArguments (int argc, char **argv, const std::vector<std::string> &valued_options,
-                     std::vector<std::string> &files, std::string &error);
+                     std::vector<std::string> &files, std::string &error,
+                     const std::vector<std::string> &switches = {});
 
 } // namespace isomatch
 } // namespace pcl

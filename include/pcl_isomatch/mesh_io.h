@@ -45,5 +45,9 @@ loadMesh (const std::string &path, pcl::PolygonMesh &mesh, std::string &error);
 bool
 saveCloud (const std::string &path, const pcl::PointCloud<pcl::PointNormal> &cloud,
            std::string &error);
+
+/** \brief Write positions only (x y z, as a scanner gives them), like the oriented overload. */
+bool
+saveCloud (const std::string &path, const pcl::PointCloud<pcl::PointXYZ> &cloud, std::string &error);
 } // namespace isomatch
 } // namespace pcl

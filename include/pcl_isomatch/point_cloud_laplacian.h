@@ -18,7 +18,8 @@ constexpr int kDefaultLaplacianNeighbours = 30;
   * Delaunay triangulations (Sharp & Crane, "A Laplacian for nonmanifold triangle meshes", SGP 2020,
   * §5.7, without their intrinsic mollification and flips).
   *
-  * Each point's k nearest neighbours are projected onto the plane normal to its normal; the
+  * Each point's k nearest neighbours, less those more than 30° out of its tangent plane (on
+  * another sheet of a thin part), are projected onto the plane normal to its normal; the
   * triangles of their Delaunay triangulation that touch the point (found as the faces of its
   * Voronoi cell, the convex hull of the neighbours' polar duals) are kept. The union of every
   * point's triangles, each listed by up to three corners and so weighted 1/3, is assembled with

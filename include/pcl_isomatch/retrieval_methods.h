@@ -1,9 +1,11 @@
 #pragma once
 
+#include <pcl_isomatch/laplacian_eigenpairs.h>
 #include <pcl_isomatch/signature_matrix.h>
 #include <pcl_isomatch/signature_options.h>
 #include <pcl_isomatch/signature_pipeline.h>
 
+#include <pcl/PolygonMesh.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -22,9 +24,13 @@ namespace isomatch
   * describeSignatureParameters () of their settings. */
 using ComputedSignatures = std::map<std::string, SignatureResult>;
 
+/** \brief The Laplace–Beltrami eigenpairs computed for one surface so far, keyed by their count. */
+using ComputedEigenpairs = std::map<int, LaplacianEigenpairs>;
+
 /** \brief A shape as the methods describe it: its oriented points and, when they were sampled
-  * from a mesh, the mesh's own area (SurfaceLoadingReport::mesh_area). Methods that compare sizes
-  * take that exact area; for a cloud (mesh_area 0) they estimate it from the points.
+  * from a mesh, the mesh itself and its own area (SurfaceLoadingReport::mesh_area). Methods that
+  * compare sizes take that exact area; for a cloud (mesh_area 0) they estimate it from the points.
+  * The spectral methods take the mesh's cotangent Laplacian, or for a cloud the points' own.
   *
   * Several methods build on one signature: fps and fps_area on the same histograms, g2fps and
   * hamza03 on the same GDM of 1024 points. When \a computed is set, each signature a method
@@ -37,6 +43,10 @@ struct ShapeSurface
   double mesh_area = 0.0;
   /** Null: every method computes its own signature. */
   std::shared_ptr<ComputedSignatures> computed;
+  /** The mesh the points were sampled from; null for a cloud. */
+  pcl::PolygonMesh::ConstPtr mesh;
+  /** Null: every spectral method computes its own eigenpairs. */
+  std::shared_ptr<ComputedEigenpairs> eigenpairs;
 };
 
 /** \brief One row of the paper's Table 1: how a shape is described and how two are compared. */

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <pcl/PolygonMesh.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -32,6 +33,8 @@ struct SurfaceLoadingReport
   std::size_t mesh_vertices = 0, mesh_faces = 0;
   /** \brief The mesh's own area (SurfelSampling::getSurfaceArea); 0 for a cloud. */
   double mesh_area = 0;
+  /** \brief The mesh that was read, for what uses its faces (its Laplacian); null for a cloud. */
+  pcl::PolygonMesh::ConstPtr mesh;
   /** \brief Seconds spent reading the file, sampling the mesh and estimating normals. */
   double load_seconds = 0, sampling_seconds = 0, normals_seconds = 0;
 };

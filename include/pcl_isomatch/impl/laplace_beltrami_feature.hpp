@@ -35,9 +35,14 @@ LaplaceBeltramiFeature<PointInT, PointOutT>::computeEigenpairs ()
   else
   {
     pcl::PointCloud<pcl::PointNormal> surface;
-    pcl::copyPointCloud (*this->input_, surface);
-    if constexpr (!pcl::traits::has_normal<PointInT>::value)
+    if constexpr (pcl::traits::has_normal<PointInT>::value)
+      pcl::copyPointCloud (*this->input_, surface);
+    else
     {
+      // Positions only: copyPointCloud would warn of the normal fields PointInT lacks.
+      surface.resize (this->input_->size ());
+      for (std::size_t i = 0; i < surface.size (); ++i)
+        surface[i].getVector3fMap () = (*this->input_)[i].getVector3fMap ();
       pcl::PointCloud<pcl::Normal> estimated;
       const pcl::PointCloud<pcl::Normal> *normals = normals_.get ();
       if (!normals)

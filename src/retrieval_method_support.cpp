@@ -1,0 +1,98 @@
+#include "retrieval_method_support.h"
+
+#include <pcl_isomatch/surface_area.h>
+
+#include <omp.h>
+
+#include <cmath>
+
+namespace pcl
+{
+namespace isomatch
+{
+namespace detail
+{
+namespace
+{
+// The neighbour whose distance sets each point's share of the surface area (estimateSurfaceArea).
+constexpr int kAreaNeighbour = 8;
+} // namespace
+
+bool
+sharedSignature (const ShapeSurface &surface, const SignatureParameters &parameters, SignatureResult &result,
+                 std::string &error)
+{
+  if (!surface.computed)
+    return computeSignature (surface.points, parameters, result, error);
+  const std::string key = describeSignatureParameters (parameters);
+  const auto found = surface.computed->find (key);
+  if (found != surface.computed->end ())
+  {
+    result = found->second;
+    return true;
+  }
+  if (!computeSignature (surface.points, parameters, result, error))
+    return false;
+  surface.computed->emplace (key, result);
+  return true;
+}
+
+SignatureParameters
+gdmOnly (SignatureParameters parameters, int reference_points)
+{
+  parameters.reference_points = reference_points;
+  parameters.histogram_source = HistogramSource::REFERENCE_POINTS;
+  parameters.histogram_range = HistogramRange::MAXIMUM;
+  parameters.local_bins = 0;
+  parameters.centrality_classes = 0;
+  parameters.spectrum_values = 0;
+  parameters.threads = 1;
+  return parameters;
+}
+
+bool
+describeArea (const ShapeSurface &surface, double &area, std::string &error)
+{
+  area = surface.mesh_area > 0.0 ? surface.mesh_area : estimateSurfaceArea (*surface.points, kAreaNeighbour);
+  if (area > 0.0 && std::isfinite (area))
+    return true;
+  error = "its surface area is zero or cannot be estimated (fewer than " + std::to_string (kAreaNeighbour + 1) +
+          " distinct points)";
+  return false;
+}
+
+std::string
+describeAreaSource ()
+{
+  return "area=mesh,else_estimate_k=" + std::to_string (kAreaNeighbour);
+}
+
+double
+logSizeDifference (double area_1, double area_2)
+{
+  return 0.5 * std::abs (std::log (area_1) - std::log (area_2));
+}
+
+bool
+DescriptorDistanceMethod::dissimilarityMatrix (const std::vector<SignatureMatrix> &descriptors, int threads,
+                                               Eigen::MatrixXd &dissimilarity, std::string &error) const
+{
+  const auto count = static_cast<Eigen::Index> (descriptors.size ());
+  for (const auto &d : descriptors)
+    if (d.size () != descriptors.front ().size ())
+    {
+      error = getName () + " descriptors differ in size; delete the cache folder and run again";
+      return false;
+    }
+  dissimilarity = Eigen::MatrixXd::Zero (count, count);
+#pragma omp parallel for num_threads (threads > 0 ? threads : omp_get_num_procs ()) schedule (dynamic, 1)
+  for (Eigen::Index i = 0; i < count; ++i)
+    for (Eigen::Index j = i + 1; j < count; ++j)
+      dissimilarity (i, j) = distance_ (descriptors[static_cast<std::size_t> (i)],
+                                        descriptors[static_cast<std::size_t> (j)]);
+  dissimilarity.triangularView<Eigen::StrictlyLower> () = dissimilarity.transpose ();
+  return true;
+}
+} // namespace detail
+} // namespace isomatch
+} // namespace pcl

@@ -1,0 +1,97 @@
+#include "laplacian_test_surfaces.h"
+
+#include <pcl_isomatch/retrieval_methods.h>
+#include <pcl_isomatch/surfel_sampling.h>
+
+#include <gtest/gtest.h>
+
+using namespace pcl::isomatch;
+
+namespace
+{
+// A w × h sheet, flat or rolled about the y axis through \a angle radians (an exact isometry).
+pcl::PolygonMesh
+sheet (double w, double h, double angle, float scale = 1.f)
+{
+  pcl::PolygonMesh mesh = laplacian_test::rectangleGrid (w, h, 40, 20);
+  pcl::PointCloud<pcl::PointXYZ> vertices;
+  pcl::fromPCLPointCloud2 (mesh.cloud, vertices);
+  for (auto &v : vertices)
+  {
+    if (angle > 0.0)
+    {
+      const double radius = w / angle, x = v.x;
+      v.x = static_cast<float> (radius * std::sin (x / radius));
+      v.z = static_cast<float> (radius * (1.0 - std::cos (x / radius)));
+    }
+    v.getVector3fMap () *= scale;
+  }
+  pcl::toPCLPointCloud2 (vertices, mesh.cloud);
+  return mesh;
+}
+
+ShapeSurface
+surfaceOf (const pcl::PolygonMesh &mesh)
+{
+  SurfelSampling sampling;
+  sampling.setInputMesh (std::make_shared<pcl::PolygonMesh> (mesh));
+  sampling.setNumberOfSamples (4000);
+  pcl::PointCloud<pcl::PointNormal>::Ptr points (new pcl::PointCloud<pcl::PointNormal>);
+  EXPECT_TRUE (sampling.compute (*points));
+  return {points, sampling.getSurfaceArea (), nullptr, std::make_shared<pcl::PolygonMesh> (mesh), nullptr};
+}
+
+Eigen::MatrixXd
+dissimilarities (const std::string &name, const std::vector<pcl::PolygonMesh> &meshes)
+{
+  std::string error;
+  const RetrievalMethod::Ptr method = makeRetrievalMethod (name, SignatureOptions (), error);
+  EXPECT_TRUE (method) << error;
+  std::vector<SignatureMatrix> descriptors (meshes.size ());
+  for (std::size_t i = 0; i < meshes.size (); ++i)
+    EXPECT_TRUE (method->describe (surfaceOf (meshes[i]), descriptors[i], error)) << error;
+  Eigen::MatrixXd matrix;
+  EXPECT_TRUE (method->dissimilarityMatrix (descriptors, 1, matrix, error)) << error;
+  return matrix;
+}
+} // namespace
+
+// Sheets 2 × 1 flat, rolled by 120° and by 240° (one class), and a 1.41 × 1.41 square (another).
+TEST (SpectralRetrievalMethods, RolledSheetsStayCloserToTheirFlatSheetThanASquareOfTheSameArea)
+{
+  const std::vector<pcl::PolygonMesh> meshes = {sheet (2.0, 1.0, 0.0), sheet (2.0, 1.0, 2.1), sheet (2.0, 1.0, 4.2),
+                                                sheet (std::sqrt (2.0), std::sqrt (2.0), 0.0)};
+  for (const std::string name : {"spectral", "spectral_size", "hks", "shapedna", "shapedna_size", "shapedna20"})
+  {
+    const Eigen::MatrixXd d = dissimilarities (name, meshes);
+    for (int rolled = 1; rolled <= 2; ++rolled)
+      EXPECT_LT (d (0, rolled), 0.5 * d (0, 3)) << name << ", rolled sheet " << rolled;
+  }
+}
+
+TEST (SpectralRetrievalMethods, ScaleInvariantMethodsIgnoreScaleAndSizeKeptOnesDoNot)
+{
+  const std::vector<pcl::PolygonMesh> meshes = {sheet (2.0, 1.0, 2.1), sheet (2.0, 1.0, 2.1, 3.f),
+                                                sheet (std::sqrt (2.0), std::sqrt (2.0), 0.0)};
+  for (const std::string name : {"spectral", "shapedna"})
+  {
+    const Eigen::MatrixXd d = dissimilarities (name, meshes);
+    EXPECT_LT (d (0, 1), 1e-3 * d (0, 2)) << name;
+  }
+  for (const std::string name : {"spectral_size", "shapedna_size"})
+  {
+    const Eigen::MatrixXd d = dissimilarities (name, meshes);
+    EXPECT_GT (d (0, 1), d (0, 2)) << name;
+  }
+}
+
+TEST (SpectralRetrievalMethods, DescriptorsOfAnotherLayoutAreRefusedWithOneLine)
+{
+  std::string error;
+  const auto spectral = makeRetrievalMethod ("spectral", SignatureOptions (), error);
+  ASSERT_TRUE (spectral);
+  Eigen::MatrixXd matrix;
+  const std::vector<SignatureMatrix> foreign (2, SignatureMatrix::Ones (1, 50));
+  EXPECT_FALSE (spectral->dissimilarityMatrix (foreign, 1, matrix, error));
+  EXPECT_NE (error.find ("delete the cache folder"), std::string::npos) << error;
+}

@@ -11,11 +11,13 @@ add_executable(pcl_isomatch_bench
   bench_options.cpp
   benchmark_inputs.cpp
   cost_dump.cpp
+  laplacian_dump.cpp
   match_benchmarks.cpp
   process_memory.cpp
   retrieval_benchmark.cpp
   shortest_path_benchmarks.cpp
-  signature_benchmarks.cpp)
+  signature_benchmarks.cpp
+  spectral_benchmarks.cpp)
 target_link_libraries(pcl_isomatch_bench PRIVATE pcl_isomatch benchmark::benchmark)
 # BM_BoostDijkstra times the tests' own Boost oracle (test/boost_dijkstra_oracle.h) as the peer.
 target_include_directories(pcl_isomatch_bench PRIVATE ${PROJECT_SOURCE_DIR}/test)

@@ -27,12 +27,15 @@ flagValue (const char *argument, const char *name)
 void
 printBenchOptionsHelp ()
 {
-  std::printf ("pcl_isomatch_bench [--data=DIR] [--cache=DIR] [--dump_costs=DIR] [Google Benchmark flags]\n"
+  std::printf ("pcl_isomatch_bench [--data=DIR] [--cache=DIR] [--dump_costs=DIR] [--dump_laplacians=DIR]\n"
+               "                   [Google Benchmark flags]\n"
                "  --data=DIR        TOSCA meshes (*.ply); default $PCL_ISOMATCH_DATA; without it the\n"
                "                    synthetic collection is measured and BM_Retrieval is not run\n"
                "  --cache=DIR       signatures kept between runs (default: %s)\n"
                "  --dump_costs=DIR  write the chi-square cost matrices of BM_Match as .npy files and\n"
-               "                    their optimal totals in costs.json, then exit\n\n",
+               "                    their optimal totals in costs.json, then exit\n"
+               "  --dump_laplacians=DIR  write the point-cloud Laplacians of BM_LaplacianEigenpairs\n"
+               "                    (Matrix Market) and our eigenvalues in laplacians.json, then exit\n\n",
                PCL_ISOMATCH_BENCH_DEFAULT_CACHE);
 }
 
@@ -55,6 +58,8 @@ parseBenchOptions (int &argc, char **argv, BenchOptions &options, std::string &e
       target = &options.cache_folder;
     else if ((value = flagValue (argv[i], "--dump_costs")))
       target = &options.dump_costs_folder;
+    else if ((value = flagValue (argv[i], "--dump_laplacians")))
+      target = &options.dump_laplacians_folder;
     if (!target)
     {
       if (std::strcmp (argv[i], "--help") == 0)

@@ -17,6 +17,8 @@ struct BenchOptions
   std::string cache_folder;
   /** \brief When set, write the χ² cost matrices of BM_Match there and run no benchmark. */
   std::string dump_costs_folder;
+  /** \brief When set, write the Laplacians of BM_LaplacianEigenpairs there and run no benchmark. */
+  std::string dump_laplacians_folder;
   /** \brief --help was given: print our flags before Google Benchmark prints its own. */
   bool help = false;
 };
@@ -25,7 +27,7 @@ struct BenchOptions
 void
 printBenchOptionsHelp ();
 
-/** \brief Read --data=DIR, --cache=DIR and --dump_costs=DIR and remove them from argv, so that
+/** \brief Read --data=DIR, --cache=DIR, --dump_costs=DIR and --dump_laplacians=DIR and remove them from argv, so that
   * benchmark::Initialize sees only its own flags. --data defaults to the environment variable
   * PCL_ISOMATCH_DATA, --cache to a folder in the build tree.
   * \param[in,out] argc, argv the program's arguments, without ours on return

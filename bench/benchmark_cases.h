@@ -37,6 +37,18 @@ registerSignatureBenchmarks (BenchmarkInputs &inputs);
 void
 registerShortestPathBenchmarks (BenchmarkInputs &inputs);
 
+/** \brief The surface sizes of BM_PointCloudLaplacian and BM_LaplacianEigenpairs, and of the
+  * dumped Laplacians. */
+inline const std::vector<int> kLaplacianPoints = {10000, 30000};
+/** \brief The eigenpairs they compute: the spectral methods' zero one and 50 more. */
+constexpr int kLaplacianEigenpairs = 51;
+/** \brief Register BM_PointCloudLaplacian/<points> (buildPointCloudLaplacian of the signature
+  * shape's sampled surface, k = kDefaultLaplacianNeighbours) and BM_LaplacianEigenpairs/<points> (its
+  * 51 smallest eigenpairs, computeLaplacianEigenpairs), one thread each.
+  * \param[in] inputs the surfaces; must outlive the benchmark run
+  */
+void
+registerSpectralBenchmarks (BenchmarkInputs &inputs);
 /** \brief Register BM_Retrieval: the all-against-all dissimilarity matrix of the data folder's
   * signatures on all cores, with its retrieval scores as counters. Only when a data folder is given.
   * \param[in] inputs the signatures; must outlive the benchmark run

@@ -4,6 +4,7 @@
 #include "benchmark_cases.h"
 #include "benchmark_inputs.h"
 #include "cost_dump.h"
+#include "laplacian_dump.h"
 
 #include <benchmark/benchmark.h>
 
@@ -37,9 +38,20 @@ main (int argc, char **argv)
     return 0;
   }
 
+  if (!options.dump_laplacians_folder.empty ())
+  {
+    if (!dumpLaplacians (inputs, options.dump_laplacians_folder, error))
+    {
+      std::fprintf (stderr, "pcl_isomatch_bench: cannot dump the Laplacians: %s\n", error.c_str ());
+      return 1;
+    }
+    return 0;
+  }
+
   registerMatchBenchmarks (inputs);
   registerSignatureBenchmarks (inputs);
   registerShortestPathBenchmarks (inputs);
+  registerSpectralBenchmarks (inputs);
   if (!registerRetrievalBenchmark (inputs))
     std::fprintf (stderr, "pcl_isomatch_bench: BM_Retrieval skipped: it needs the TOSCA folder "
                           "(--data=DIR or PCL_ISOMATCH_DATA)\n");

@@ -123,6 +123,13 @@ run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$large_repet
   --benchmark_filter='^BM_Signature/(100000|200000|400000)/|^BM_SignatureUnthinned/|^BM_SignatureReferencePoints/(512|1024)/' \
   --benchmark_out="$results/signature_large.json"
 
+# The Laplace–Beltrami stage, then SciPy's eigsh on the very Laplacians it solved.
+run "$bench" "${common[@]}" --dump_laplacians="$results/laplacians"
+run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" \
+  --benchmark_filter='^BM_(PointCloudLaplacian|LaplacianEigenpairs)/' --benchmark_out="$results/spectral.json"
+run /usr/bin/python3 "$root/bench/scipy_eigsh.py" "$results/laplacians" "$results/scipy_eigsh.json" \
+  --repetitions "$repetitions"
+
 # Peak memory of the whole app (read, sample, sign, write) at 200k points, as a user runs it.
 run /usr/bin/time -v -o "$results/memory_200k.txt" "$build_dir/apps/pcl_isomatch_signature" \
   "$data_dir/cat0.ply" "$results/cat0_200k.pcd" -samples 200000 > "$results/memory_200k_app.log"

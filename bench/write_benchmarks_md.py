@@ -380,6 +380,35 @@ def write_plots(docs_dir, by_points, unthinned, by_reference_points, matches, pa
     return complexity
 
 
+def spectral_section(cases, scipy_eigsh):
+    """BM_PointCloudLaplacian and BM_LaplacianEigenpairs, with SciPy's eigsh on the same matrices."""
+    rows = []
+    by_points = {r["points"]: r for r in scipy_eigsh["results"]} if scipy_eigsh else {}
+    for points in (10000, 30000):
+        laplacian = case_or_none(cases, f"BM_PointCloudLaplacian/{points}")
+        eigenpairs = case_or_none(cases, f"BM_LaplacianEigenpairs/{points}")
+        if not eigenpairs:
+            continue
+        peer = by_points.get(points)
+        rows.append([f"{points:,}", seconds(laplacian["real_s"]) if laplacian else "–", seconds(eigenpairs["real_s"]),
+                     seconds(eigenpairs["cpu_s"]), seconds(peer["wall_s"]) if peer else "–",
+                     seconds(peer["cpu_s"]) if peer else "–",
+                     f"{peer['wall_s'] / eigenpairs['real_s']:.2f}" if peer else "–",
+                     f"{peer['max_relative_difference']:.1e}" if peer else "–", runs_note(eigenpairs)])
+    if not rows:
+        return []
+    return ["## Laplace–Beltrami eigenpairs", "",
+            "The point-cloud Laplacian (`buildPointCloudLaplacian`, k = 30) of the signature shape's sampled "
+            "surface and its 51 smallest eigenpairs (`computeLaplacianEigenpairs`: Spectra's shift-invert "
+            "Lanczos over Eigen's sparse LDLᵀ, one thread), against SciPy's `eigsh` (ARPACK, shift-invert "
+            "with SuperLU, the same shift) on the very matrices, dumped by `pcl_isomatch_bench "
+            "--dump_laplacians` (`bench/scipy_eigsh.py`). Ratios above 1 mean we are faster; the last "
+            "number column is the largest relative difference between SciPy's eigenvalues and ours. "
+            "The issue's target is 1 s for 50 eigenpairs of a 30,000-point surface.", "",
+            table(["Points", "Laplacian", "Eigenpairs", "CPU", "SciPy eigsh", "SciPy CPU", "SciPy / ours",
+                   "Eigenvalues differ", "Runs"], rows), ""]
+
+
 def main():
     if len(sys.argv) != 3:
         sys.exit(__doc__)
@@ -389,6 +418,8 @@ def main():
     cases, context = read_google_benchmark(results_dir)
     scipy_path = os.path.join(results_dir, "scipy.json")
     scipy = json.load(open(scipy_path)) if os.path.exists(scipy_path) else None
+    scipy_eigsh_path = os.path.join(results_dir, "scipy_eigsh.json")
+    scipy_eigsh = json.load(open(scipy_eigsh_path)) if os.path.exists(scipy_eigsh_path) else None
     memory = read_peak_memory(os.path.join(results_dir, "memory_200k.txt"))
     with open(os.path.join(results_dir, "commands.txt")) as file:
         commands = [line.rstrip("\n") for line in file if line.strip()]
@@ -506,6 +537,7 @@ def main():
         ]
 
     out += shortest_path_section(cases, case_or_none(cases, "BM_Signature/30000"))
+    out += spectral_section(cases, scipy_eigsh)
 
     twice = [case_or_none(cases, n) for n in ("BM_Signature/30000", "BM_SignatureReferencePoints/256")]
     if all(twice):

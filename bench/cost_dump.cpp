@@ -102,13 +102,7 @@ dumpCostMatrices (BenchmarkInputs &inputs, const std::string &folder, std::strin
   json << "\n  ]\n}\n";
 
   const std::string text = json.str ();
-  return writeFileAtomically ((fs::path (folder) / "costs.json").string (),
-                              [&text] (const std::string &temporary) {
-                                std::ofstream file (temporary);
-                                file << text;
-                                return static_cast<bool> (file);
-                              },
-                              error);
+  return writeTextFileAtomically ((fs::path (folder) / "costs.json").string (), text, error);
 }
 } // namespace bench
 } // namespace isomatch

@@ -7,7 +7,6 @@
 #include <pcl_isomatch/point_cloud_laplacian.h>
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 namespace pcl
@@ -16,22 +15,6 @@ namespace isomatch
 {
 namespace bench
 {
-namespace
-{
-bool
-writeText (const std::string &path, const std::string &text, std::string &error)
-{
-  return writeFileAtomically (
-      path,
-      [&text] (const std::string &temporary) {
-        std::ofstream file (temporary);
-        file << text;
-        return static_cast<bool> (file);
-      },
-      error);
-}
-} // namespace
-
 bool
 dumpLaplacians (BenchmarkInputs &inputs, const std::string &folder, std::string &error)
 {
@@ -69,8 +52,8 @@ dumpLaplacians (BenchmarkInputs &inputs, const std::string &folder, std::string 
     for (Eigen::Index row = 0; row < laplacian.mass.size (); ++row)
       mass << laplacian.mass (row) << "\n";
     const std::string stem = "laplacian_" + std::to_string (points);
-    if (!writeText ((fs::path (folder) / (stem + "_stiffness.mtx")).string (), stiffness.str (), error) ||
-        !writeText ((fs::path (folder) / (stem + "_mass.txt")).string (), mass.str (), error))
+    if (!writeTextFileAtomically ((fs::path (folder) / (stem + "_stiffness.mtx")).string (), stiffness.str (), error) ||
+        !writeTextFileAtomically ((fs::path (folder) / (stem + "_mass.txt")).string (), mass.str (), error))
       return false;
     json << (i ? ",\n" : "\n") << "    {\"points\": " << points << ", \"stiffness\": \"" << stem
          << "_stiffness.mtx\", \"mass\": \"" << stem << "_mass.txt\", \"area\": " << eigenpairs.area
@@ -80,7 +63,7 @@ dumpLaplacians (BenchmarkInputs &inputs, const std::string &folder, std::string 
     json << "]}";
   }
   json << "\n  ]\n}\n";
-  return writeText ((fs::path (folder) / "laplacians.json").string (), json.str (), error);
+  return writeTextFileAtomically ((fs::path (folder) / "laplacians.json").string (), json.str (), error);
 }
 } // namespace bench
 } // namespace isomatch

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <system_error>
 
@@ -101,6 +102,20 @@ writeFileAtomically (const std::string &path,
     return false;
   }
   return true;
+}
+
+bool
+writeTextFileAtomically (const std::string &path, const std::string &text, std::string &error)
+{
+  return writeFileAtomically (
+      path,
+      [&text] (const std::string &temporary) {
+        std::ofstream out (temporary, std::ios::binary);
+        out << text;
+        out.flush ();
+        return static_cast<bool> (out);
+      },
+      error);
 }
 
 std::size_t

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 namespace pcl
@@ -15,20 +14,6 @@ namespace isomatch
 {
 namespace
 {
-bool
-saveText (const std::string &path, const std::string &text, std::string &error)
-{
-  return writeFileAtomically (
-      path,
-      [&text] (const std::string &temporary) {
-        std::ofstream out (temporary, std::ios::binary);
-        out << text;
-        out.flush ();
-        return static_cast<bool> (out);
-      },
-      error);
-}
-
 std::string
 percent (double fraction)
 {
@@ -46,7 +31,7 @@ saveMetricsCSV (const std::string &path, const std::vector<MethodScores> &method
   for (const auto &m : methods)
     csv << m.name << ',' << percent (m.scores.nearest_neighbour) << ',' << percent (m.scores.first_tier) << ','
         << percent (m.scores.second_tier) << ',' << percent (m.scores.p50) << ',' << percent (m.scores.p100) << '\n';
-  return saveText (path, csv.str (), error);
+  return writeTextFileAtomically (path, csv.str (), error);
 }
 
 bool
@@ -59,7 +44,7 @@ savePerClassCSV (const std::string &path, const std::vector<MethodScores> &metho
       csv << m.name << ',' << label << ',' << c.members << ',' << percent (c.nearest_neighbour) << ','
           << percent (c.first_tier) << ',' << percent (c.second_tier) << ',' << percent (c.p50) << ','
           << percent (c.p100) << '\n';
-  return saveText (path, csv.str (), error);
+  return writeTextFileAtomically (path, csv.str (), error);
 }
 
 bool
@@ -69,7 +54,7 @@ saveTimingsCSV (const std::string &path, const std::vector<MethodScores> &method
   csv << "method,describe_seconds,matrix_seconds\n";
   for (const auto &m : methods)
     csv << m.name << ',' << m.describe_seconds << ',' << m.matrix_seconds << '\n';
-  return saveText (path, csv.str (), error);
+  return writeTextFileAtomically (path, csv.str (), error);
 }
 
 bool
@@ -146,7 +131,7 @@ savePrecisionRecallSVG (const std::string &path, const std::vector<MethodScores>
         << percent (scores.first_tier) << ")</text>\n";
   }
   svg << "</svg>\n";
-  return saveText (path, svg.str (), error);
+  return writeTextFileAtomically (path, svg.str (), error);
 }
 } // namespace isomatch
 } // namespace pcl

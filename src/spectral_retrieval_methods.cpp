@@ -27,12 +27,15 @@ constexpr int kShapeDNAEigenvalues = 50;
 // Every spectral method shares one set of eigenpairs per shape: the zero one and 50 more.
 constexpr int kSpectralPairs = kShapeDNAEigenvalues + 1;
 // A cloud's Laplacian is built on at most this many of its points (PoissonDiskThinning): twice a
-// TOSCA mesh's vertices, enough for 50 eigenpairs, at a third of a 30,000-point cloud's Lanczos time.
+// TOSCA mesh's vertices, at about a quarter of a 30,000-point cloud's eigenpair time
+// (BM_LaplacianEigenpairs in docs/BENCHMARKS.md).
 constexpr std::size_t kSpectralMaxPoints = 10000;
-// The spectral matching method's global term: ShapeDNA of the 20 smallest, which separated the
-// classes of the even half of TOSCA better than 30, 50 or 100 (docs/PARAMETER_STUDY.md).
+// The spectral matching method's global term: ShapeDNA of the 20 smallest, which ranks TOSCA-76
+// better than the 50 (shapedna20 against shapedna in docs/RESULTS.md; chosen on all 76 shapes,
+// so not a held-out choice).
 constexpr int kGlobalSpectrumEigenvalues = 20;
-// Reference points of the spectral matching method; see docs/PARAMETER_STUDY.md.
+// Reference points of the spectral matching method, fixed from a prototype on the even-numbered
+// TOSCA shapes; the parameter study does not sweep them yet.
 constexpr int kSpectralReferencePoints = 128;
 // Diffusion times of its heat kernel rows, log-spaced in the unit-area form between the times at
 // which the 50th and, times kLongestTimeShare, the first eigenfunction have decayed by 10⁻⁴ (Sun

@@ -24,6 +24,14 @@ writeFileAtomically (const std::string &path,
                      const std::function<bool (const std::string &temporary_path)> &write_to,
                      std::string &error);
 
+/** \brief Write \a text as the whole content of \a path, atomically (writeFileAtomically).
+  * \param[in] path the destination
+  * \param[in] text the bytes to write
+  * \param[out] error one line saying what failed, set when false is returned
+  */
+bool
+writeTextFileAtomically (const std::string &path, const std::string &text, std::string &error);
+
 /** \brief Remove the temporary files that writeFileAtomically left in \a folder in processes
   * that no longer run (killed midway, e.g. by SIGKILL or a power cut).
   *

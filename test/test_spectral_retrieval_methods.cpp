@@ -30,26 +30,31 @@ sheet (double w, double h, double angle, float scale = 1.f)
   return mesh;
 }
 
+// The mesh's surfels and, unless \a as_cloud, the mesh itself; as a cloud the methods build the
+// Laplacian on the points, thinned when there are more than they use.
 ShapeSurface
-surfaceOf (const pcl::PolygonMesh &mesh)
+surfaceOf (const pcl::PolygonMesh &mesh, bool as_cloud = false, std::size_t samples = 4000)
 {
   SurfelSampling sampling;
   sampling.setInputMesh (std::make_shared<pcl::PolygonMesh> (mesh));
-  sampling.setNumberOfSamples (4000);
+  sampling.setNumberOfSamples (samples);
   pcl::PointCloud<pcl::PointNormal>::Ptr points (new pcl::PointCloud<pcl::PointNormal>);
   EXPECT_TRUE (sampling.compute (*points));
+  if (as_cloud)
+    return {points, 0.0, nullptr, nullptr, nullptr};
   return {points, sampling.getSurfaceArea (), nullptr, std::make_shared<pcl::PolygonMesh> (mesh), nullptr};
 }
 
 Eigen::MatrixXd
-dissimilarities (const std::string &name, const std::vector<pcl::PolygonMesh> &meshes)
+dissimilarities (const std::string &name, const std::vector<pcl::PolygonMesh> &meshes, bool as_cloud = false,
+                 std::size_t samples = 4000)
 {
   std::string error;
   const RetrievalMethod::Ptr method = makeRetrievalMethod (name, SignatureOptions (), error);
   EXPECT_TRUE (method) << error;
   std::vector<SignatureMatrix> descriptors (meshes.size ());
   for (std::size_t i = 0; i < meshes.size (); ++i)
-    EXPECT_TRUE (method->describe (surfaceOf (meshes[i]), descriptors[i], error)) << error;
+    EXPECT_TRUE (method->describe (surfaceOf (meshes[i], as_cloud, samples), descriptors[i], error)) << error;
   Eigen::MatrixXd matrix;
   EXPECT_TRUE (method->dissimilarityMatrix (descriptors, 1, matrix, error)) << error;
   return matrix;
@@ -67,6 +72,15 @@ TEST (SpectralRetrievalMethods, RolledSheetsStayCloserToTheirFlatSheetThanASquar
     for (int rolled = 1; rolled <= 2; ++rolled)
       EXPECT_LT (d (0, rolled), 0.5 * d (0, 3)) << name << ", rolled sheet " << rolled;
   }
+}
+
+// The same as bare clouds of more points than a cloud's Laplacian takes, so they are thinned.
+TEST (SpectralRetrievalMethods, ThinnedCloudsOfRolledSheetsStayCloserToTheirFlatSheetThanASquare)
+{
+  const std::vector<pcl::PolygonMesh> meshes = {sheet (2.0, 1.0, 0.0), sheet (2.0, 1.0, 2.1),
+                                                sheet (std::sqrt (2.0), std::sqrt (2.0), 0.0)};
+  const Eigen::MatrixXd d = dissimilarities ("spectral", meshes, true, 12000);
+  EXPECT_LT (d (0, 1), 0.5 * d (0, 2));
 }
 
 TEST (SpectralRetrievalMethods, ScaleInvariantMethodsIgnoreScaleAndSizeKeptOnesDoNot)

@@ -1,5 +1,7 @@
 #include "cost_dump.h"
+
 #include "benchmark_cases.h"
+#include "dump_folder.h"
 
 #include <pcl_isomatch/atomic_file.h>
 #include <pcl_isomatch/chi_square_distance.h>
@@ -68,13 +70,8 @@ bool
 dumpCostMatrices (BenchmarkInputs &inputs, const std::string &folder, std::string &error)
 {
   namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories (folder, ec);
-  if (ec)
-  {
-    error = "cannot create '" + folder + "': " + ec.message ();
+  if (!createDumpFolder (folder, error))
     return false;
-  }
 
   const auto shapes = inputs.matchShapes ();
   std::ostringstream json;

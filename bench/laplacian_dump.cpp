@@ -1,6 +1,7 @@
 #include "laplacian_dump.h"
 
 #include "benchmark_cases.h"
+#include "dump_folder.h"
 
 #include <pcl_isomatch/atomic_file.h>
 #include <pcl_isomatch/laplacian_eigenpairs.h>
@@ -19,13 +20,8 @@ bool
 dumpLaplacians (BenchmarkInputs &inputs, const std::string &folder, std::string &error)
 {
   namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories (folder, ec);
-  if (ec)
-  {
-    error = "cannot create '" + folder + "': " + ec.message ();
+  if (!createDumpFolder (folder, error))
     return false;
-  }
   std::ostringstream json;
   json.precision (17);
   json << "{\n  \"shape\": \"" << inputs.signatureShape () << "\",\n  \"eigenpairs\": " << kLaplacianEigenpairs

@@ -131,7 +131,8 @@ buildPointCloudLaplacian (const pcl::PointCloud<pcl::PointNormal> &cloud, int ne
         continue;
       const Eigen::Vector3d offset = cloud[j].getVector3fMap ().cast<double> () - centre;
       const Eigen::Vector2d q (offset.dot (u), offset.dot (v));
-      // A neighbour straight above or below the centre has no direction in the plane.
+      // Off the tangent plane by more than 30° it is on another sheet; at the centre's own
+      // projection it has no polar dual.
       const double height = offset.dot (normal);
       if (height * height <= kMaxPlaneAngleSine * kMaxPlaneAngleSine * offset.squaredNorm () && q.squaredNorm () > 0.0)
         plane.push_back ({q, static_cast<int> (j)});

@@ -4,6 +4,7 @@
 #include <pcl_isomatch/dissimilarity_matrix.h>
 #include <pcl_isomatch/retrieval.h>
 #include <pcl_isomatch/signature_options.h>
+#include <pcl_isomatch/spectral_matching.h>
 #include <pcl_isomatch/surfel_sampling.h>
 #include <pcl_isomatch/synthetic_shapes.h>
 
@@ -31,6 +32,7 @@ printHelp (const char *program)
   print_info ("  collection:\n");
   print_info ("    -members X    = members per class (default: "); print_value ("%d", collection.members_per_class); print_info (")\n");
   print_info ("    -shape_seed X = seed of the poses, rigid motions and scales (default: "); print_value ("%u", collection.seed); print_info (")\n");
+  pcl::isomatch::printSignatureMethodHelp ();
   pcl::isomatch::printSignatureOptionsHelp ();
 }
 
@@ -51,7 +53,7 @@ main (int argc, char **argv)
     return 0;
   }
   std::vector<std::string> valued_options = pcl::isomatch::signatureOptionNames ();
-  valued_options.insert (valued_options.end (), {"-members", "-shape_seed"});
+  valued_options.insert (valued_options.end (), {"-method", "-members", "-shape_seed"});
   std::vector<std::string> files;
   std::string error;
   if (!pcl::isomatch::positionalArguments (argc, argv, valued_options, files, error) || files.size () != 1)
@@ -62,7 +64,7 @@ main (int argc, char **argv)
   const std::string out_dir = files[0];
   pcl::isomatch::SignatureOptions options;
   pcl::isomatch::SyntheticCollectionOptions collection_options;
-  if (!pcl::isomatch::parseSignatureOptions (argc, argv, options, error) ||
+  if (!pcl::isomatch::parseSignatureOptions (argc, argv, options, error, pcl::isomatch::MethodOption::ACCEPTED) ||
       !pcl::isomatch::parseOption (argc, argv, "-members", collection_options.members_per_class, error) ||
       !pcl::isomatch::parseOption (argc, argv, "-shape_seed", collection_options.seed, error))
   {
@@ -89,11 +91,13 @@ main (int argc, char **argv)
   signing.tic ();
   print_info ("Generated "); print_value ("%zu", shapes.size ()); print_info (" shapes in ");
   print_value ("%.3f", total.toc () / 1000.0); print_info (" s; %s\n",
-              pcl::isomatch::describeSignatureOptions (options).c_str ());
+              pcl::isomatch::describeSignatureMethod (options).c_str ());
 
   // Shapes are independent: one per thread, each signature itself single-threaded. The results
   // do not depend on the thread count, only the wall time does.
+  const bool spectral = options.method != pcl::isomatch::SignatureMethod::GDM;
   std::vector<pcl::isomatch::SignatureMatrix> signatures (shapes.size ());
+  std::vector<pcl::isomatch::SpectralSignature> spectral_signatures (shapes.size ());
   std::vector<std::string> names, labels;
   for (const auto &shape : shapes)
   {
@@ -102,8 +106,10 @@ main (int argc, char **argv)
   }
   pcl::isomatch::SignatureParameters per_shape = options.signature;
   per_shape.threads = 1;
+  pcl::isomatch::SpectralSignatureParameters spectral_per_shape = options.spectral;
+  spectral_per_shape.reference.threads = 1;
   const int shape_threads = options.signature.threads > 0 ? options.signature.threads : omp_get_num_procs ();
-  double sampling_seconds = 0, esig_seconds = 0, fps_seconds = 0, histogram_seconds = 0;
+  double sampling_seconds = 0, esig_seconds = 0, fps_seconds = 0, histogram_seconds = 0, eigenpair_seconds = 0;
   std::size_t done = 0;
   bool failed = false;
 #pragma omp parallel for num_threads (shape_threads) schedule (dynamic, 1) reduction (+ : sampling_seconds)
@@ -113,16 +119,23 @@ main (int argc, char **argv)
     pcl::console::TicToc sampling;
     sampling.tic ();
     pcl::isomatch::SurfelSampling sampler;
-    sampler.setInputMesh (pcl::PolygonMesh::ConstPtr (new pcl::PolygonMesh (shape.mesh)));
+    const pcl::PolygonMesh::ConstPtr mesh (new pcl::PolygonMesh (shape.mesh));
+    sampler.setInputMesh (mesh);
     sampler.setNumberOfSamples (options.surface.samples);
     sampler.setSeed (options.surface.seed + static_cast<unsigned> (s));
     pcl::PointCloud<pcl::PointNormal>::Ptr surface (new pcl::PointCloud<pcl::PointNormal>);
     pcl::isomatch::SignatureResult result;
+    pcl::isomatch::SpectralSignature spectral_result;
     std::string shape_error;
     if (!sampler.compute (*surface))
       shape_error = "cannot sample synthetic shape '" + shape.name + "'";
     sampling_seconds += sampling.toc () / 1000.0;
-    if (shape_error.empty () && !pcl::isomatch::computeSignature (surface, per_shape, result, shape_error))
+    const bool computed =
+        shape_error.empty () &&
+        (spectral ? pcl::isomatch::computeSpectralSignature (surface, mesh, sampler.getSurfaceArea (),
+                                                             spectral_per_shape, spectral_result, shape_error)
+                  : pcl::isomatch::computeSignature (surface, per_shape, result, shape_error));
+    if (shape_error.empty () && !computed)
       shape_error = "cannot compute the signature of synthetic shape '" + shape.name + "': " + shape_error;
 #pragma omp critical (pcl_isomatch_demo_progress)
     {
@@ -133,12 +146,23 @@ main (int argc, char **argv)
       }
       else
       {
-        esig_seconds += result.esig_seconds;
-        fps_seconds += result.fps_seconds;
-        histogram_seconds += result.histogram_seconds;
-        signatures[static_cast<std::size_t> (s)] = std::move (result.signature);
         print_info ("  [%2zu/%zu] ", ++done, shapes.size ()); print_value ("%-10s", shape.name.c_str ());
-        print_info (" eSIG %.2f s, FPS + GDM %.2f s\n", result.esig_seconds, result.fps_seconds);
+        if (spectral)
+        {
+          esig_seconds += spectral_result.reference_seconds;
+          eigenpair_seconds += spectral_result.eigenpair_seconds;
+          print_info (" eSIG + FPS %.2f s, Laplacian + eigenpairs %.2f s\n", spectral_result.reference_seconds,
+                      spectral_result.eigenpair_seconds);
+          spectral_signatures[static_cast<std::size_t> (s)] = std::move (spectral_result);
+        }
+        else
+        {
+          esig_seconds += result.esig_seconds;
+          fps_seconds += result.fps_seconds;
+          histogram_seconds += result.histogram_seconds;
+          print_info (" eSIG %.2f s, FPS + GDM %.2f s\n", result.esig_seconds, result.fps_seconds);
+          signatures[static_cast<std::size_t> (s)] = std::move (result.signature);
+        }
       }
     }
   }
@@ -150,14 +174,28 @@ main (int argc, char **argv)
   print_info ("Signatures: "); print_value ("%.2f", signing.toc () / 1000.0);
   print_info (" s on "); print_value ("%d", shape_threads); print_info (" threads\n");
   print_info ("Stage times summed over shapes: sampling "); print_value ("%.2f", sampling_seconds);
-  print_info (" s, eSIG "); print_value ("%.2f", esig_seconds);
-  print_info (" s, FPS + GDM "); print_value ("%.2f", fps_seconds);
-  print_info (" s, histograms "); print_value ("%.3f", histogram_seconds); print_info (" s\n");
+  if (spectral)
+  {
+    print_info (" s, eSIG + FPS "); print_value ("%.2f", esig_seconds);
+    print_info (" s, Laplacian + eigenpairs "); print_value ("%.2f", eigenpair_seconds); print_info (" s\n");
+  }
+  else
+  {
+    print_info (" s, eSIG "); print_value ("%.2f", esig_seconds);
+    print_info (" s, FPS + GDM "); print_value ("%.2f", fps_seconds);
+    print_info (" s, histograms "); print_value ("%.3f", histogram_seconds); print_info (" s\n");
+  }
 
   pcl::console::TicToc matching;
   matching.tic ();
   Eigen::MatrixXd dissimilarity;
-  if (!pcl::isomatch::computeDissimilarityMatrix (signatures, options.signature.threads, dissimilarity, error))
+  const auto weights = options.method == pcl::isomatch::SignatureMethod::SPECTRAL_SIZE
+                           ? pcl::isomatch::sizeKeptSpectralWeights ()
+                           : pcl::isomatch::SpectralMatchingWeights ();
+  if (!(spectral ? pcl::isomatch::computeSpectralDissimilarityMatrix (spectral_signatures, weights,
+                                                                      options.signature.threads, dissimilarity, error)
+                 : pcl::isomatch::computeDissimilarityMatrix (signatures, options.signature.threads, dissimilarity,
+                                                              error)))
   {
     print_error ("%s\n", error.c_str ());
     return 1;

@@ -3,6 +3,7 @@
 #include <pcl_isomatch/command_line.h>
 #include <pcl_isomatch/signature_matching.h>
 #include <pcl_isomatch/signature_source.h>
+#include <pcl_isomatch/spectral_matching.h>
 
 #include <pcl/console/time.h>
 #include <pcl/console/parse.h>
@@ -19,8 +20,9 @@ printHelp (const char *program)
 {
   print_error ("Syntax is: %s A B <options>\n", program);
   print_info ("  A and B are meshes (.ply/.obj/.off), clouds (.pcd/.ply) or signatures (.pcd from\n");
-  print_info ("  pcl_isomatch_signature). Prints 'dissimilarity: <value>' (paper eq. 4).\n");
+  print_info ("  pcl_isomatch_signature, of the same -method). Prints 'dissimilarity: <value>'.\n");
   print_info ("  where options are:\n");
+  pcl::isomatch::printSignatureMethodHelp ();
   pcl::isomatch::printSignatureOptionsHelp ();
   print_info ("  extra outputs:\n");
   print_info ("    -correspondences X = write the matched rows as CSV index_a,index_b,chi2 to X\n");
@@ -47,9 +49,72 @@ printSource (const std::string &path, const pcl::isomatch::SignatureSourceReport
   {
     print_info (" s, normals "); print_value ("%.3f", report.surface.normals_seconds);
   }
+  if (report.eigenpair_seconds > 0)
+  {
+    print_info (" s, eSIG + reference points "); print_value ("%.3f", report.reference_seconds);
+    print_info (" s, Laplacian + eigenpairs "); print_value ("%.3f", report.eigenpair_seconds); print_info (" s\n");
+    return;
+  }
   print_info (" s, eSIG "); print_value ("%.3f", report.esig_seconds);
   print_info (" s, FPS + GDM "); print_value ("%.3f", report.fps_seconds);
   print_info (" s, histograms "); print_value ("%.3f", report.histogram_seconds); print_info (" s\n");
+}
+
+bool
+cannotMatch (const std::vector<std::string> &files, std::string &error)
+{
+  error = "cannot match '" + files[0] + "' with '" + files[1] + "': " + error;
+  return false;
+}
+
+// Both surfaces' signatures of the chosen method, matched.
+bool
+matchFiles (const std::vector<std::string> &files, const pcl::isomatch::SignatureOptions &options,
+            pcl::isomatch::SignatureMatch &match, double &dissimilarity, std::string &error)
+{
+  const bool spectral = options.method != pcl::isomatch::SignatureMethod::GDM;
+  pcl::isomatch::SignatureMatrix signatures[2];
+  pcl::isomatch::SpectralSignature spectral_signatures[2];
+  for (int s = 0; s < 2; ++s)
+  {
+    const std::string &path = files[static_cast<std::size_t> (s)];
+    pcl::isomatch::SignatureSourceReport report;
+    const bool obtained =
+        spectral ? pcl::isomatch::obtainSpectralSignature (path, options, spectral_signatures[s], report, error)
+                 : pcl::isomatch::obtainSignature (path, options, signatures[s], report, error);
+    if (!obtained)
+      return false;
+    printSource (path, report, spectral ? spectral_signatures[s].rows : signatures[s]);
+  }
+
+  pcl::console::TicToc matching;
+  matching.tic ();
+  if (spectral)
+  {
+    const auto weights = options.method == pcl::isomatch::SignatureMethod::SPECTRAL_SIZE
+                             ? pcl::isomatch::sizeKeptSpectralWeights ()
+                             : pcl::isomatch::SpectralMatchingWeights ();
+    pcl::isomatch::SpectralMatch spectral_match;
+    if (!pcl::isomatch::matchSpectralSignatures (spectral_signatures[0], spectral_signatures[1], weights,
+                                                 spectral_match, error))
+      return cannotMatch (files, error);
+    print_info ("Terms: heat kernel rows (δh) "); print_value ("%.6g", spectral_match.rows.dissimilarity);
+    print_info (", ShapeDNA distance "); print_value ("%.6g", spectral_match.spectrum_distance);
+    print_info (" × "); print_value ("%g", weights.spectrum);
+    print_info (", |ln size ratio| "); print_value ("%.6g", spectral_match.size_difference);
+    print_info (" × "); print_value ("%g", weights.size); print_info ("\n");
+    match = spectral_match.rows;
+    dissimilarity = spectral_match.dissimilarity;
+  }
+  else
+  {
+    if (!pcl::isomatch::matchSignatures (signatures[0], signatures[1], match, error))
+      return cannotMatch (files, error);
+    dissimilarity = match.dissimilarity;
+  }
+  print_info ("Matching (χ² costs + exact assignment): "); print_value ("%.3f", matching.toc ());
+  print_info (" ms\n");
+  return true;
 }
 
 bool
@@ -79,7 +144,7 @@ main (int argc, char **argv)
     return 0;
   }
   std::vector<std::string> valued_options = pcl::isomatch::signatureOptionNames ();
-  valued_options.push_back ("-correspondences");
+  valued_options.insert (valued_options.end (), {"-method", "-correspondences"});
   std::vector<std::string> files;
   std::string error;
   if (!pcl::isomatch::positionalArguments (argc, argv, valued_options, files, error) || files.size () != 2)
@@ -89,42 +154,25 @@ main (int argc, char **argv)
   }
   pcl::isomatch::SignatureOptions options;
   std::string correspondences_path;
-  if (!pcl::isomatch::parseSignatureOptions (argc, argv, options, error) ||
+  if (!pcl::isomatch::parseSignatureOptions (argc, argv, options, error, pcl::isomatch::MethodOption::ACCEPTED) ||
       !pcl::isomatch::parseOption (argc, argv, "-correspondences", correspondences_path, error))
   {
     print_error ("%s\n", error.c_str ());
     return 1;
   }
 
-  pcl::isomatch::SignatureMatrix signatures[2];
-  for (int s = 0; s < 2; ++s)
-  {
-    const std::string &path = files[static_cast<std::size_t> (s)];
-    pcl::isomatch::SignatureSourceReport report;
-    if (!pcl::isomatch::obtainSignature (path, options, signatures[s], report, error))
-    {
-      print_error ("%s\n", error.c_str ());
-      return 1;
-    }
-    printSource (path, report, signatures[s]);
-  }
-
-  pcl::console::TicToc matching;
-  matching.tic ();
   pcl::isomatch::SignatureMatch match;
-  if (!pcl::isomatch::matchSignatures (signatures[0], signatures[1], match, error))
+  double dissimilarity = 0.0;
+  if (!matchFiles (files, options, match, dissimilarity, error))
   {
-    print_error ("cannot match '%s' with '%s': %s\n", files[0].c_str (), files[1].c_str (), error.c_str ());
+    print_error ("%s\n", error.c_str ());
     return 1;
   }
-  const double matching_ms = matching.toc ();
-  print_info ("Matching (χ² costs + exact assignment): "); print_value ("%.3f", matching_ms);
-  print_info (" ms\n");
   if (!correspondences_path.empty () && !saveCorrespondences (correspondences_path, match, error))
   {
     print_error ("%s\n", error.c_str ());
     return 1;
   }
-  std::printf ("dissimilarity: %.9g\n", match.dissimilarity);
+  std::printf ("dissimilarity: %.9g\n", dissimilarity);
   return 0;
 }

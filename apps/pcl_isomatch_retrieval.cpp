@@ -24,6 +24,9 @@ using namespace pcl::console;
 
 namespace
 {
+// The best scale-invariant method of docs/RESULTS.md: collections come in mixed units.
+const char *const kDefaultMethods = "spectral";
+
 // Exit status of a run stopped by SIGINT or SIGTERM, as a shell reports a command killed by SIGINT.
 constexpr int kInterruptedStatus = 130;
 
@@ -78,7 +81,8 @@ printHelp (const char *program)
   print_info ("  the cache when started again with the same options.\n");
   print_info ("  where options are:\n");
   print_info ("    -methods X    = comma-separated methods among %s (default: ", names.c_str ());
-  print_value ("fps"); print_info (")\n");
+  print_value ("%s", kDefaultMethods); print_info ("; spectral_size where all shapes share a unit of length, fps the paper's\n");
+  print_info ("                    method with its surface-histogram rows)\n");
   print_info ("    -labels X     = a CSV of name,class lines instead of the file names' classes\n");
   print_info ("    -cache X      = the descriptor cache folder, shareable between runs (default: OUT_DIR/cache)\n");
   pcl::isomatch::printSignatureOptionsHelp ();
@@ -135,7 +139,7 @@ main (int argc, char **argv)
   }
   const std::string collection_dir = files[0], out_dir = files[1];
   pcl::isomatch::SignatureOptions options;
-  std::string methods_list = "fps", labels_file;
+  std::string methods_list = kDefaultMethods, labels_file;
   std::string cache_dir = (std::filesystem::path (out_dir) / "cache").string ();
   if (!pcl::isomatch::parseSignatureOptions (argc, argv, options, error) ||
       !pcl::isomatch::parseOption (argc, argv, "-methods", methods_list, error) ||

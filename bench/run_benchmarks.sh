@@ -132,7 +132,7 @@ run /usr/bin/python3 "$root/bench/scipy_eigsh.py" "$results/laplacians" "$result
 
 # Peak memory of the whole app (read, sample, sign, write) at 200k points, as a user runs it.
 run /usr/bin/time -v -o "$results/memory_200k.txt" "$build_dir/apps/pcl_isomatch_signature" \
-  "$data_dir/cat0.ply" "$results/cat0_200k.pcd" -samples 200000 > "$results/memory_200k_app.log"
+  "$data_dir/cat0.ply" "$results/cat0_200k.pcd" -samples 200000 -method gdm > "$results/memory_200k_app.log"
 
 {
   echo "load_end=$(cut -d' ' -f1-3 /proc/loadavg)"

@@ -335,7 +335,7 @@ def write_plots(docs_dir, by_points, unthinned, by_reference_points, matches, pa
                 complexity.append((f"[memory vs points]({SIGNATURE_MEMORY_SVG})", f"{label}, {family_name}", slope,
                                    expected))
         if memory:
-            memory_series.append({"label": "pcl_isomatch_signature, /usr/bin/time -v max RSS", "x": [200000],
+            memory_series.append({"label": "pcl_isomatch_signature -method gdm, /usr/bin/time -v max RSS", "x": [200000],
                                   "y": [memory["rss_mb"]], "line": False})
         log_log_plot(os.path.join(docs_dir, SIGNATURE_MEMORY_SVG),
                      "Signature peak memory against surface points (N = 256)", "surface points P",
@@ -563,7 +563,7 @@ def main():
         out += ["By reference points (30k points):", "",
                 table(["N"] + header, stage_rows(by_reference_points, lambda a, c: str(a))), ""]
     if memory:
-        out += [f"`/usr/bin/time -v pcl_isomatch_signature` on cat0 with -samples 200000: maximum resident set "
+        out += [f"`/usr/bin/time -v pcl_isomatch_signature -method gdm` on cat0 with -samples 200000: maximum resident set "
                 f"{memory['rss_mb']:.0f} MB, {memory['wall_s']:.1f} s wall clock for the whole app "
                 f"(exit status {memory['exit_status']}).", ""]
 

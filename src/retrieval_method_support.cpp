@@ -67,12 +67,6 @@ describeAreaSource ()
   return "area=mesh,else_estimate_k=" + std::to_string (kAreaNeighbour);
 }
 
-double
-logSizeDifference (double area_1, double area_2)
-{
-  return 0.5 * std::abs (std::log (area_1) - std::log (area_2));
-}
-
 bool
 DescriptorDistanceMethod::dissimilarityMatrix (const std::vector<SignatureMatrix> &descriptors, int threads,
                                                Eigen::MatrixXd &dissimilarity, std::string &error) const

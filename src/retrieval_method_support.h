@@ -33,10 +33,6 @@ describeArea (const ShapeSurface &surface, double &area, std::string &error);
 std::string
 describeAreaSource ();
 
-/** \brief |ln (√A₁ / √A₂)|: how many e-folds of length two surfaces differ by. */
-double
-logSizeDifference (double area_1, double area_2);
-
 /** \brief One descriptor per shape, compared pair by pair by a symmetric distance. */
 class DescriptorDistanceMethod : public RetrievalMethod
 {

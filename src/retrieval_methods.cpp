@@ -4,6 +4,7 @@
 #include <pcl_isomatch/gromov_hausdorff.h>
 #include <pcl_isomatch/retrieval_methods.h>
 #include <pcl_isomatch/signature_pipeline.h>
+#include <pcl_isomatch/surface_area.h>
 
 #include "retrieval_method_support.h"
 #include "spectral_retrieval_methods.h"
@@ -24,7 +25,6 @@ using detail::describeArea;
 using detail::describeAreaSource;
 using detail::DescriptorDistanceMethod;
 using detail::gdmOnly;
-using detail::logSizeDifference;
 using detail::sharedSignature;
 
 // Bins of the global distributions (D2, G2, μ2): Osada et al. use 64.

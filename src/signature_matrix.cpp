@@ -3,6 +3,7 @@
 
 #include "io_support.h"
 #include "pcd_reading.h"
+#include "signature_file_fields.h"
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/pcd_io.h>
@@ -14,16 +15,10 @@ namespace pcl
 {
 namespace isomatch
 {
-namespace
+namespace detail
 {
-const char *const kSignatureField = "gdm_histogram";
-}
-
-namespace
-{
-// The rows of a signature file, whatever their values.
 bool
-readSignatureRows (const std::string &path, SignatureMatrix &signature, std::string &error)
+readSignatureField (const std::string &path, const char *field_name, SignatureMatrix &signature, std::string &error)
 {
   if (!detail::checkInputFile (path, "signature", error))
     return false;
@@ -47,12 +42,12 @@ readSignatureRows (const std::string &path, SignatureMatrix &signature, std::str
   }
   const pcl::PCLPointField *field = nullptr;
   for (const auto &f : blob.fields)
-    if (f.name == kSignatureField)
+    if (f.name == field_name)
       field = &f;
   if (field == nullptr || field->datatype != pcl::PCLPointField::FLOAT32 || field->count == 0)
   {
     error = "'" + path + "' is a .pcd file but not a signature (no float field '" +
-            std::string (kSignatureField) + "'); compute one with pcl_isomatch_signature";
+            std::string (field_name) + "'); compute one with pcl_isomatch_signature";
     return false;
   }
   const std::size_t rows = static_cast<std::size_t> (blob.width) * blob.height;
@@ -81,13 +76,43 @@ readSignatureRows (const std::string &path, SignatureMatrix &signature, std::str
   signature = std::move (loaded);
   return true;
 }
-} // namespace
+
+bool
+writeSignatureField (const std::string &path, const char *field_name, const SignatureMatrix &signature,
+                     std::string &error)
+{
+  pcl::PCLPointCloud2 blob;
+  blob.width = static_cast<std::uint32_t> (signature.rows ());
+  blob.height = 1;
+  blob.is_dense = true;
+  pcl::PCLPointField field;
+  field.name = field_name;
+  field.offset = 0;
+  field.datatype = pcl::PCLPointField::FLOAT32;
+  field.count = static_cast<std::uint32_t> (signature.cols ());
+  blob.fields.push_back (field);
+  blob.point_step = static_cast<std::uint32_t> (sizeof (float) * signature.cols ());
+  blob.row_step = blob.point_step * blob.width;
+  blob.data.resize (static_cast<std::size_t> (blob.row_step));
+  std::memcpy (blob.data.data (), signature.data (), blob.data.size ());
+
+  return writeFileAtomically (
+      path,
+      [&blob] (const std::string &temporary) {
+        // The caller reports one line; PCL's own message would be a second.
+        const QuietConsole quiet;
+        pcl::PCDWriter writer;
+        return writer.writeBinary (temporary, blob) == 0;
+      },
+      error);
+}
+} // namespace detail
 
 bool
 loadSignature (const std::string &path, SignatureMatrix &signature, std::string &error)
 {
   SignatureMatrix loaded;
-  if (!readSignatureRows (path, loaded, error))
+  if (!detail::readSignatureField (path, detail::kGDMSignatureField, loaded, error))
     return false;
   // Written as !(0 <= bin <= 1) so that NaN fails too. Signatures are normalised histograms;
   // larger values would overflow the χ² costs of matching.
@@ -105,7 +130,7 @@ bool
 loadDescriptor (const std::string &path, SignatureMatrix &descriptor, std::string &error)
 {
   SignatureMatrix loaded;
-  if (!readSignatureRows (path, loaded, error))
+  if (!detail::readSignatureField (path, detail::kGDMSignatureField, loaded, error))
     return false;
   if (!loaded.allFinite ())
   {
@@ -119,30 +144,7 @@ loadDescriptor (const std::string &path, SignatureMatrix &descriptor, std::strin
 bool
 saveSignature (const std::string &path, const SignatureMatrix &signature, std::string &error)
 {
-  pcl::PCLPointCloud2 blob;
-  blob.width = static_cast<std::uint32_t> (signature.rows ());
-  blob.height = 1;
-  blob.is_dense = true;
-  pcl::PCLPointField field;
-  field.name = kSignatureField;
-  field.offset = 0;
-  field.datatype = pcl::PCLPointField::FLOAT32;
-  field.count = static_cast<std::uint32_t> (signature.cols ());
-  blob.fields.push_back (field);
-  blob.point_step = static_cast<std::uint32_t> (sizeof (float) * signature.cols ());
-  blob.row_step = blob.point_step * blob.width;
-  blob.data.resize (static_cast<std::size_t> (blob.row_step));
-  std::memcpy (blob.data.data (), signature.data (), blob.data.size ());
-
-  return writeFileAtomically (
-      path,
-      [&blob] (const std::string &temporary) {
-        // The caller reports one line; PCL's own message would be a second.
-        const detail::QuietConsole quiet;
-        pcl::PCDWriter writer;
-        return writer.writeBinary (temporary, blob) == 0;
-      },
-      error);
+  return detail::writeSignatureField (path, detail::kGDMSignatureField, signature, error);
 }
 } // namespace isomatch
 } // namespace pcl

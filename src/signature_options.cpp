@@ -1,6 +1,7 @@
 #include <pcl_isomatch/command_line.h>
 #include <pcl_isomatch/signature_options.h>
 
+#include <pcl/console/parse.h>
 #include <pcl/console/print.h>
 
 #include <algorithm>
@@ -28,7 +29,37 @@ variantName (HistogramSource source)
   return source == HistogramSource::SURFACE ? "surface" : "paper";
 }
 
+const char *
+methodName (SignatureMethod method)
+{
+  switch (method)
+  {
+    case SignatureMethod::SPECTRAL: return "spectral";
+    case SignatureMethod::SPECTRAL_SIZE: return "spectral_size";
+    case SignatureMethod::GDM: return "gdm";
+  }
+  return "";
+}
+
+// The options that shape the GDM histograms alone, which the spectral signature has none of.
+const char *const kGDMOnlyOptions[] = {"-bins", "-sampling", "-variant", "-range", "-local_bins", "-centrality",
+                                       "-spectrum"};
+
 } // namespace
+
+void
+printSignatureMethodHelp ()
+{
+  using pcl::console::print_info;
+  using pcl::console::print_value;
+  print_info ("  method:\n");
+  print_info ("    -method X     = spectral: heat kernel rows of N reference points matched one to one, plus the\n");
+  print_info ("                    shapes' spectra; scale-invariant, for collections in mixed units (default: ");
+  print_value ("%s", methodName (SignatureOptions ().method)); print_info (")\n");
+  print_info ("                    spectral_size: the same, also comparing the surface areas (one unit of length)\n");
+  print_info ("                    gdm: the GDM histogram signature (-bins, -variant... below)\n");
+  print_info ("                    paper: the paper's method exactly, i.e. gdm with -variant paper\n");
+}
 
 void
 printSignatureOptionsHelp ()
@@ -45,7 +76,9 @@ printSignatureOptionsHelp ()
   print_value ("%d", defaults.surface.normal_k); print_info (")\n");
   print_info ("  signature:\n");
   print_info ("    -n X          = number of reference points N (default: ");
-  print_value ("%d", defaults.signature.reference_points); print_info (")\n");
+  print_value ("%d", defaults.spectral.reference.reference_points); print_info (" spectral, ");
+  print_value ("%d", defaults.signature.reference_points); print_info (" gdm)\n");
+  print_info ("  GDM signature only (-method gdm or paper):\n");
   print_info ("    -bins X       = histogram bins B per row (default: ");
   print_value ("%d", defaults.signature.bins); print_info (")\n");
   print_info ("    -k X          = k-th neighbour radius of the eSIG spheres (default: ");
@@ -82,7 +115,8 @@ printSignatureOptionsHelp ()
 }
 
 bool
-parseSignatureOptions (int argc, char **argv, SignatureOptions &options, std::string &error)
+parseSignatureOptions (int argc, char **argv, SignatureOptions &options, std::string &error,
+                       MethodOption method_option)
 {
   const auto out_of_range = [&error] (const std::string &option, const std::string &allowed) {
     error = "option " + option + " must be " + allowed + "; see -h";
@@ -94,13 +128,16 @@ parseSignatureOptions (int argc, char **argv, SignatureOptions &options, std::st
   std::string sampling = samplingName (signature.sampling);
   std::string variant = variantName (signature.histogram_source);
   std::string range;
+  std::string method = methodName (options.method);
   // Absent, the variant decides: the paper's method has neither local bins nor classes.
   constexpr int kAbsent = std::numeric_limits<int>::min ();
+  int reference_points = kAbsent;
   int local_bins = kAbsent, centrality = kAbsent, spectrum = kAbsent;
   if (!parseOption (argc, argv, "-samples", surface.samples, error) ||
       !parseOption (argc, argv, "-seed", signature.seed, error) ||
       !parseOption (argc, argv, "-normal_k", surface.normal_k, error) ||
-      !parseOption (argc, argv, "-n", signature.reference_points, error) ||
+      !parseOption (argc, argv, "-n", reference_points, error) ||
+      (method_option == MethodOption::ACCEPTED && !parseOption (argc, argv, "-method", method, error)) ||
       !parseOption (argc, argv, "-bins", signature.bins, error) ||
       !parseOption (argc, argv, "-k", signature.k, error) ||
       !parseOption (argc, argv, "-angle", angle_degrees, error) ||
@@ -118,8 +155,25 @@ parseSignatureOptions (int argc, char **argv, SignatureOptions &options, std::st
     return out_of_range ("-samples", "a positive number of surfels");
   if (surface.normal_k < 3)
     return out_of_range ("-normal_k", "at least 3");
-  if (signature.reference_points < 2)
+  if (method != "spectral" && method != "spectral_size" && method != "gdm" && method != "paper")
+    return out_of_range ("-method", "spectral, spectral_size, gdm or paper");
+  if (method_option == MethodOption::ACCEPTED && (method == "spectral" || method == "spectral_size"))
+    for (const char *option : kGDMOnlyOptions)
+      if (pcl::console::find_argument (argc, argv, option) >= 0)
+      {
+        error = std::string ("option ") + option + " shapes the GDM signature only; give it with -method gdm or paper";
+        return false;
+      }
+  if (method == "paper")
+  {
+    if (variant != "paper" && pcl::console::find_argument (argc, argv, "-variant") >= 0)
+      return out_of_range ("-variant", "paper with -method paper (or use -method gdm)");
+    variant = "paper";
+  }
+  if (reference_points != kAbsent && reference_points < 2)
     return out_of_range ("-n", "at least 2 reference points");
+  if (reference_points != kAbsent)
+    signature.reference_points = reference_points;
   if (signature.bins < 1 || signature.bins > 1024)
     return out_of_range ("-bins", "between 1 and 1024");
   if (signature.k < 1)
@@ -165,6 +219,14 @@ parseSignatureOptions (int argc, char **argv, SignatureOptions &options, std::st
   signature.spectrum_values = spectrum;
   surface.seed = signature.seed;
   surface.threads = signature.threads;
+  options.method = method == "spectral"        ? SignatureMethod::SPECTRAL
+                   : method == "spectral_size" ? SignatureMethod::SPECTRAL_SIZE
+                                               : SignatureMethod::GDM;
+  // The spectral signature's reference points come from the same graph, farthest point sampled.
+  options.spectral.reference = signature;
+  options.spectral.reference.sampling = SamplingMethod::FARTHEST_POINT;
+  options.spectral.reference.reference_points =
+      reference_points != kAbsent ? reference_points : SpectralSignatureParameters ().reference.reference_points;
   return true;
 }
 
@@ -174,6 +236,19 @@ signatureOptionNames ()
   return {"-samples", "-seed", "-normal_k", "-n", "-bins", "-k", "-angle", "-sampling", "-variant", "-range",
           "-graph_points", "-local_bins", "-centrality", "-spectrum",
           "-threads"};
+}
+
+std::string
+describeSignatureMethod (const SignatureOptions &options)
+{
+  std::ostringstream line;
+  line << "method=" << methodName (options.method) << " samples=" << options.surface.samples
+       << " normal_k=" << options.surface.normal_k << " ";
+  if (options.method == SignatureMethod::GDM)
+    line << describeSignatureParameters (options.signature);
+  else
+    line << describeSpectralSignatureParameters (options.spectral);
+  return line.str ();
 }
 
 std::string

@@ -6,6 +6,7 @@
 #include <boost/math/constants/constants.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace pcl
 {
@@ -48,6 +49,12 @@ estimateSurfaceArea (const pcl::PointCloud<pcl::PointNormal> &cloud, int k)
     sum += squared_radius;
   }
   return boost::math::double_constants::pi * sum / k;
+}
+
+double
+logSizeDifference (double area_1, double area_2)
+{
+  return 0.5 * std::abs (std::log (area_1) - std::log (area_2));
 }
 } // namespace isomatch
 } // namespace pcl

@@ -89,6 +89,28 @@ rectangleGrid (double a, double b, int nx, int ny)
   return makeMesh (v, t);
 }
 
+/** A w × h sheet (a 40 × 20 grid), flat or rolled about the y axis through \a angle radians (an
+  * exact isometry), scaled by \a scale. */
+inline pcl::PolygonMesh
+rolledSheet (double w, double h, double angle, float scale = 1.f)
+{
+  pcl::PolygonMesh mesh = rectangleGrid (w, h, 40, 20);
+  pcl::PointCloud<pcl::PointXYZ> vertices;
+  pcl::fromPCLPointCloud2 (mesh.cloud, vertices);
+  for (auto &v : vertices)
+  {
+    if (angle > 0.0)
+    {
+      const double radius = w / angle, x = v.x;
+      v.x = static_cast<float> (radius * std::sin (x / radius));
+      v.z = static_cast<float> (radius * (1.0 - std::cos (x / radius)));
+    }
+    v.getVector3fMap () *= scale;
+  }
+  pcl::toPCLPointCloud2 (vertices, mesh.cloud);
+  return mesh;
+}
+
 /** \a n points of the unit sphere on a Fibonacci spiral, with their outward normals. */
 inline pcl::PointCloud<pcl::PointNormal>
 fibonacciSphere (int n)

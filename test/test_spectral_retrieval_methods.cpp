@@ -9,26 +9,7 @@ using namespace pcl::isomatch;
 
 namespace
 {
-// A w × h sheet, flat or rolled about the y axis through \a angle radians (an exact isometry).
-pcl::PolygonMesh
-sheet (double w, double h, double angle, float scale = 1.f)
-{
-  pcl::PolygonMesh mesh = laplacian_test::rectangleGrid (w, h, 40, 20);
-  pcl::PointCloud<pcl::PointXYZ> vertices;
-  pcl::fromPCLPointCloud2 (mesh.cloud, vertices);
-  for (auto &v : vertices)
-  {
-    if (angle > 0.0)
-    {
-      const double radius = w / angle, x = v.x;
-      v.x = static_cast<float> (radius * std::sin (x / radius));
-      v.z = static_cast<float> (radius * (1.0 - std::cos (x / radius)));
-    }
-    v.getVector3fMap () *= scale;
-  }
-  pcl::toPCLPointCloud2 (vertices, mesh.cloud);
-  return mesh;
-}
+using laplacian_test::rolledSheet;
 
 // The mesh's surfels and, unless \a as_cloud, the mesh itself; as a cloud the methods build the
 // Laplacian on the points, thinned when there are more than they use.
@@ -64,8 +45,8 @@ dissimilarities (const std::string &name, const std::vector<pcl::PolygonMesh> &m
 // Sheets 2 × 1 flat, rolled by 120° and by 240° (one class), and a 1.41 × 1.41 square (another).
 TEST (SpectralRetrievalMethods, RolledSheetsStayCloserToTheirFlatSheetThanASquareOfTheSameArea)
 {
-  const std::vector<pcl::PolygonMesh> meshes = {sheet (2.0, 1.0, 0.0), sheet (2.0, 1.0, 2.1), sheet (2.0, 1.0, 4.2),
-                                                sheet (std::sqrt (2.0), std::sqrt (2.0), 0.0)};
+  const std::vector<pcl::PolygonMesh> meshes = {rolledSheet (2.0, 1.0, 0.0), rolledSheet (2.0, 1.0, 2.1), rolledSheet (2.0, 1.0, 4.2),
+                                                rolledSheet (std::sqrt (2.0), std::sqrt (2.0), 0.0)};
   for (const std::string name : {"spectral", "spectral_size", "hks", "shapedna", "shapedna_size", "shapedna20"})
   {
     const Eigen::MatrixXd d = dissimilarities (name, meshes);
@@ -77,16 +58,16 @@ TEST (SpectralRetrievalMethods, RolledSheetsStayCloserToTheirFlatSheetThanASquar
 // The same as bare clouds of more points than a cloud's Laplacian takes, so they are thinned.
 TEST (SpectralRetrievalMethods, ThinnedCloudsOfRolledSheetsStayCloserToTheirFlatSheetThanASquare)
 {
-  const std::vector<pcl::PolygonMesh> meshes = {sheet (2.0, 1.0, 0.0), sheet (2.0, 1.0, 2.1),
-                                                sheet (std::sqrt (2.0), std::sqrt (2.0), 0.0)};
+  const std::vector<pcl::PolygonMesh> meshes = {rolledSheet (2.0, 1.0, 0.0), rolledSheet (2.0, 1.0, 2.1),
+                                                rolledSheet (std::sqrt (2.0), std::sqrt (2.0), 0.0)};
   const Eigen::MatrixXd d = dissimilarities ("spectral", meshes, true, 12000);
   EXPECT_LT (d (0, 1), 0.5 * d (0, 2));
 }
 
 TEST (SpectralRetrievalMethods, ScaleInvariantMethodsIgnoreScaleAndSizeKeptOnesDoNot)
 {
-  const std::vector<pcl::PolygonMesh> meshes = {sheet (2.0, 1.0, 2.1), sheet (2.0, 1.0, 2.1, 3.f),
-                                                sheet (std::sqrt (2.0), std::sqrt (2.0), 0.0)};
+  const std::vector<pcl::PolygonMesh> meshes = {rolledSheet (2.0, 1.0, 2.1), rolledSheet (2.0, 1.0, 2.1, 3.f),
+                                                rolledSheet (std::sqrt (2.0), std::sqrt (2.0), 0.0)};
   for (const std::string name : {"spectral", "shapedna"})
   {
     const Eigen::MatrixXd d = dissimilarities (name, meshes);

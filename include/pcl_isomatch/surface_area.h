@@ -27,5 +27,10 @@ namespace isomatch
   */
 double
 estimateSurfaceArea (const pcl::PointCloud<pcl::PointNormal> &cloud, int k = 8);
+
+/** \brief |ln (√A₁ / √A₂)|: how many e-folds of length two surfaces of areas A₁, A₂ differ by,
+  * the size term of the methods that keep size. */
+double
+logSizeDifference (double area_1, double area_2);
 } // namespace isomatch
 } // namespace pcl

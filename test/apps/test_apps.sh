@@ -48,6 +48,18 @@ check "reference points written" grep -q "^POINTS 32" "$scratch/refs.pcd"
 check "self-match is 0" grep -qx "dissimilarity: 0" "$scratch/match.txt"
 "$apps/pcl_isomatch_match" "$scratch/tube0.pcd" "$scratch/collection/figure0.ply" "${small[@]}" > "$scratch/match2.txt" 2>&1
 check "match of a signature and a mesh" grep -q "^dissimilarity: [0-9]" "$scratch/match2.txt"
+for method in gdm paper spectral_size; do
+  "$apps/pcl_isomatch_match" "$shape" "$scratch/collection/figure0.ply" "${small[@]}" -method "$method" \
+    > "$scratch/match_$method.txt" 2>&1
+  check "match -method $method" grep -q "^dissimilarity: [0-9]" "$scratch/match_$method.txt"
+done
+"$apps/pcl_isomatch_signature" "$shape" "$scratch/tube0_gdm.pcd" "${small[@]}" -method gdm > /dev/null 2>&1
+check "GDM signature written" test -s "$scratch/tube0_gdm.pcd"
+"$apps/pcl_isomatch_match" "$scratch/tube0_gdm.pcd" "$shape" "${small[@]}" -method gdm > "$scratch/match3.txt" 2>&1
+check "GDM signature matches its mesh with -method gdm" grep -q "^dissimilarity: 0$" "$scratch/match3.txt"
+# The default is the spectral method in the retrieval app too.
+"$apps/pcl_isomatch_retrieval" "$scratch/collection" "$scratch/retrieval_default" "${small[@]}" > /dev/null 2>&1
+check "retrieval's default method is spectral" grep -q "^spectral," "$scratch/retrieval_default/metrics.csv"
 "$apps/pcl_isomatch_sample" "$shape" "$scratch/tube0_cloud.pcd" -samples 2000 > /dev/null 2>&1
 check "sample writes 2000 points" grep -aq "^POINTS 2000" "$scratch/tube0_cloud.pcd"
 
@@ -61,7 +73,12 @@ check_refused "retrieval of a missing folder" "$scratch/r2" "$apps/pcl_isomatch_
 check_refused "retrieval with an unknown method" "$scratch/r3" "$apps/pcl_isomatch_retrieval" "$scratch/collection" "$scratch/r3" -methods blossom
 check_refused "sample of a missing file" "$scratch/c.pcd" "$apps/pcl_isomatch_sample" "$scratch/none.off" "$scratch/c.pcd"
 
-check_refused "match of different B" "$scratch/none" "$apps/pcl_isomatch_match" "$scratch/tube0.pcd" "$shape" "${small[@]}" -bins 8
+check_refused "match of different B" "$scratch/none" "$apps/pcl_isomatch_match" "$scratch/tube0_gdm.pcd" "$shape" "${small[@]}" -method gdm -bins 8
+check_refused "GDM option with the spectral method" "$scratch/x.pcd" "$apps/pcl_isomatch_signature" "$shape" "$scratch/x.pcd" -bins 8
+check_refused "spectral signature matched as a GDM one" "$scratch/none" "$apps/pcl_isomatch_match" "$scratch/tube0.pcd" "$scratch/tube0_gdm.pcd" -method gdm
+check_refused "GDM signature matched as a spectral one" "$scratch/none" "$apps/pcl_isomatch_match" "$scratch/tube0_gdm.pcd" "$scratch/tube0.pcd"
+check_refused "unknown -method" "$scratch/x.pcd" "$apps/pcl_isomatch_signature" "$shape" "$scratch/x.pcd" -method dna
+check_refused "retrieval takes -methods, not -method" "$scratch/r6" "$apps/pcl_isomatch_retrieval" "$scratch/collection" "$scratch/r6" -method gdm
 check_refused "signature into a place nobody may write" "/proc/self/x.pcd" "$apps/pcl_isomatch_signature" "$shape" /proc/self/x.pcd "${small[@]}"
 head -c 400 "$scratch/tube0.pcd" > "$scratch/cut_signature.pcd"
 check_refused "match of a truncated signature" "$scratch/none" "$apps/pcl_isomatch_match" "$scratch/cut_signature.pcd" "$scratch/tube0.pcd"
@@ -94,11 +111,14 @@ check "retrieval of a collection with a truncated mesh: last line names it" \
   grep -q "sheet0.ply.*truncated or corrupt" <(tail -1 "$scratch/err.txt")
 
 # Determinism: the same input and seed give the same signature file, byte for byte, on any
-# number of threads and in every run, for both ways of choosing reference points.
-for sampling in fps us; do
+# number of threads and in every run, for the spectral signature and both ways of choosing the
+# GDM signature's reference points.
+for sampling in fps us spectral; do
   for run in threads1 threads2 again; do
     threads=$([ "$run" = threads1 ] && echo 1 || echo 2)
-    "$apps/pcl_isomatch_signature" "$shape" "$scratch/$sampling-$run.pcd" "${small[@]}" -sampling "$sampling" \
+    method=(-method gdm -sampling "$sampling")
+    [ "$sampling" = spectral ] && method=()
+    "$apps/pcl_isomatch_signature" "$shape" "$scratch/$sampling-$run.pcd" "${small[@]}" "${method[@]}" \
       -threads "$threads" > /dev/null 2>&1
   done
   check "$sampling signature written" test -s "$scratch/$sampling-threads1.pcd"
@@ -123,12 +143,16 @@ awk 'BEGIN {
     }
   }
 }' > "$scratch/two_spheres.pcd"
-"$apps/pcl_isomatch_signature" "$scratch/two_spheres.pcd" "$scratch/two_spheres_signature.pcd" -n 32 \
+"$apps/pcl_isomatch_signature" "$scratch/two_spheres.pcd" "$scratch/two_spheres_signature.pcd" -n 32 -method gdm \
   > "$scratch/out.txt" 2> "$scratch/err.txt"
 check "two spheres: signature written" test -s "$scratch/two_spheres_signature.pcd"
 check "two spheres: the output says 1000 points were left out" \
   grep -q "1000 points outside the largest connected component left out" "$scratch/out.txt"
 check "two spheres: a warning says so" grep -q "connected components; sampling the largest (2000 vertices)" "$scratch/err.txt"
+"$apps/pcl_isomatch_signature" "$scratch/two_spheres.pcd" "$scratch/two_spheres_spectral.pcd" -n 32 \
+  > "$scratch/out.txt" 2> "$scratch/err.txt"
+check "two spheres: spectral signature written" test -s "$scratch/two_spheres_spectral.pcd"
+check "two spheres: spectral, a warning says the largest part is used" grep -q "sampling the largest (2000 vertices)" "$scratch/err.txt"
 for app in signature match retrieval demo; do
   "$apps/pcl_isomatch_$app" -h > "$scratch/help.txt" 2>&1
   check "pcl_isomatch_$app -h documents the largest-part fallback" grep -q "described by its largest part" "$scratch/help.txt"

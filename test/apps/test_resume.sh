@@ -21,7 +21,8 @@ check () { # check NAME CONDITION...
 "$apps/pcl_isomatch_synthetic" "$scratch/collection" -members "$members" > /dev/null
 shapes=$((6 * members))
 check "synthetic collection of $shapes shapes" test "$(ls "$scratch/collection" | wc -l)" -eq "$shapes"
-settings=(-samples 2000 -n 32)
+# The paper-style method keeps 504 shapes quick; the resume logic is the same for every method.
+settings=(-methods fps -samples 2000 -n 32)
 retrieval () { # retrieval OUT_DIR: runs in the background, its pid in $pid, its output in OUT_DIR.log/.err
   "$apps/pcl_isomatch_retrieval" "$scratch/collection" "$1" "${settings[@]}" > "$1.log" 2> "$1.err" &
   pid=$!

@@ -1,0 +1,228 @@
+#include "laplacian_test_surfaces.h"
+#include "temporary_folder.h"
+
+#include <pcl_isomatch/retrieval_methods.h>
+#include <pcl_isomatch/signature_options.h>
+#include <pcl_isomatch/spectral_matching.h>
+#include <pcl_isomatch/spectral_signature.h>
+#include <pcl_isomatch/surfel_sampling.h>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace pcl::isomatch;
+using laplacian_test::rolledSheet;
+
+namespace
+{
+struct SampledMesh
+{
+  pcl::PointCloud<pcl::PointNormal>::Ptr points;
+  pcl::PolygonMesh::ConstPtr mesh;
+  double area = 0.0;
+};
+
+SampledMesh
+sample (const pcl::PolygonMesh &mesh)
+{
+  SurfelSampling sampling;
+  SampledMesh sampled{pcl::PointCloud<pcl::PointNormal>::Ptr (new pcl::PointCloud<pcl::PointNormal>),
+                      std::make_shared<pcl::PolygonMesh> (mesh), 0.0};
+  sampling.setInputMesh (sampled.mesh);
+  sampling.setNumberOfSamples (4000);
+  EXPECT_TRUE (sampling.compute (*sampled.points));
+  sampled.area = sampling.getSurfaceArea ();
+  return sampled;
+}
+
+SpectralSignature
+signatureOf (const SampledMesh &sampled, const SpectralSignatureParameters &parameters = SpectralSignatureParameters ())
+{
+  SpectralSignature signature;
+  std::string error;
+  EXPECT_TRUE (computeSpectralSignature (sampled.points, sampled.mesh, sampled.area, parameters, signature, error))
+      << error;
+  return signature;
+}
+
+// The three sheets of the retrieval methods' test: flat, rolled (its class) and a square.
+std::vector<SampledMesh>
+threeSheets ()
+{
+  return {sample (rolledSheet (2.0, 1.0, 0.0)), sample (rolledSheet (2.0, 1.0, 2.1)),
+          sample (rolledSheet (std::sqrt (2.0), std::sqrt (2.0), 0.0))};
+}
+} // namespace
+
+TEST (SpectralSignature, HasOneNormalisedHeatKernelRowPerReferencePointAndTheSpectrum)
+{
+  SpectralSignatureParameters parameters;
+  parameters.reference.reference_points = 32;
+  const SpectralSignature signature = signatureOf (sample (rolledSheet (2.0, 1.0, 2.1)), parameters);
+  ASSERT_EQ (signature.rows.rows (), 32);
+  EXPECT_EQ (signature.rows.cols (), parameters.heat_kernel_times);
+  EXPECT_EQ (signature.reference_indices.size (), 32u);
+  for (Eigen::Index r = 0; r < signature.rows.rows (); ++r)
+    EXPECT_NEAR (signature.rows.row (r).sum (), 1.f, 1e-5f);
+  ASSERT_EQ (signature.spectrum.size (), parameters.spectrum_eigenvalues);
+  // Weyl's law: λₖ·A ≈ 4πk, so the scale-invariant spectrum grows about linearly.
+  EXPECT_GT (signature.spectrum (19), 0.5 * 4.0 * M_PI * 20);
+  EXPECT_LT (signature.spectrum (19), 2.0 * 4.0 * M_PI * 20);
+  // The rolled grid is a polyhedron inscribed in the cylinder, a little smaller than 2.
+  EXPECT_NEAR (signature.area, 2.0, 1e-3);
+}
+
+// The apps and the library share this code path, and the retrieval method's descriptor is the
+// same signature packed: the same surface gives the same values either way.
+TEST (SpectralSignature, EqualsTheRetrievalMethodsDescriptorForTheSameSettings)
+{
+  const SampledMesh sampled = sample (rolledSheet (2.0, 1.0, 2.1));
+  const SignatureOptions options;
+  std::string error;
+  const auto method = makeRetrievalMethod ("spectral", options, error);
+  ASSERT_TRUE (method) << error;
+  SignatureMatrix descriptor;
+  ASSERT_TRUE (method->describe ({sampled.points, sampled.area, nullptr, sampled.mesh, nullptr}, descriptor, error))
+      << error;
+  const SignatureMatrix library = packSpectralSignature (signatureOf (sampled, options.spectral));
+  ASSERT_EQ (descriptor.rows (), library.rows ());
+  ASSERT_EQ (descriptor.cols (), library.cols ());
+  EXPECT_EQ (descriptor, library);
+}
+
+TEST (SpectralSignature, ParsedOptionsDefaultToTheSpectralMethodWithItsOwnReferencePoints)
+{
+  const char *defaults[] = {"app"};
+  SignatureOptions options;
+  std::string error;
+  ASSERT_TRUE (parseSignatureOptions (1, const_cast<char **> (defaults), options, error, MethodOption::ACCEPTED));
+  EXPECT_EQ (options.method, SignatureMethod::SPECTRAL);
+  EXPECT_EQ (options.spectral.reference.reference_points, kDefaultSpectralReferencePoints);
+  EXPECT_EQ (describeSpectralSignatureParameters (options.spectral),
+             describeSpectralSignatureParameters (SpectralSignatureParameters ()));
+  EXPECT_EQ (describeSignatureMethod (options).rfind ("method=spectral ", 0), 0u) << describeSignatureMethod (options);
+
+  const char *paper[] = {"app", "-method", "paper", "-n", "64"};
+  ASSERT_TRUE (parseSignatureOptions (5, const_cast<char **> (paper), options, error, MethodOption::ACCEPTED));
+  EXPECT_EQ (options.method, SignatureMethod::GDM);
+  EXPECT_EQ (describeSignatureParameters (options.signature), [] {
+    SignatureParameters expected = paperSignatureParameters ();
+    expected.reference_points = 64;
+    return describeSignatureParameters (expected);
+  }());
+
+  const char *bins_with_spectral[] = {"app", "-bins", "8"};
+  SignatureOptions refused;
+  EXPECT_FALSE (parseSignatureOptions (3, const_cast<char **> (bins_with_spectral), refused, error,
+                                       MethodOption::ACCEPTED));
+  EXPECT_EQ (error, "option -bins shapes the GDM signature only; give it with -method gdm or paper");
+  // The retrieval app has no -method: there -bins shapes its GDM methods.
+  EXPECT_TRUE (parseSignatureOptions (3, const_cast<char **> (bins_with_spectral), refused, error)) << error;
+
+  const char *unknown[] = {"app", "-method", "dna"};
+  EXPECT_FALSE (parseSignatureOptions (3, const_cast<char **> (unknown), refused, error, MethodOption::ACCEPTED));
+  EXPECT_EQ (error, "option -method must be spectral, spectral_size, gdm or paper; see -h");
+}
+
+TEST (SpectralSignature, MatchingEqualsTheDissimilarityMatrixAndTheRetrievalMethod)
+{
+  const std::vector<SampledMesh> sheets = threeSheets ();
+  std::vector<SpectralSignature> signatures;
+  std::vector<SignatureMatrix> descriptors;
+  for (const auto &sheet : sheets)
+  {
+    signatures.push_back (signatureOf (sheet));
+    descriptors.push_back (packSpectralSignature (signatures.back ()));
+  }
+  std::string error;
+  for (const std::string name : {"spectral", "spectral_size"})
+  {
+    const SpectralMatchingWeights weights =
+        name == "spectral" ? SpectralMatchingWeights () : sizeKeptSpectralWeights ();
+    Eigen::MatrixXd matrix, from_method;
+    ASSERT_TRUE (computeSpectralDissimilarityMatrix (signatures, weights, 2, matrix, error)) << error;
+    const auto method = makeRetrievalMethod (name, SignatureOptions (), error);
+    ASSERT_TRUE (method && method->dissimilarityMatrix (descriptors, 1, from_method, error)) << error;
+    EXPECT_EQ (matrix, from_method) << name;
+    for (std::size_t i = 0; i < signatures.size (); ++i)
+      for (std::size_t j = 0; j < signatures.size (); ++j)
+      {
+        SpectralMatch match;
+        ASSERT_TRUE (matchSpectralSignatures (signatures[i], signatures[j], weights, match, error)) << error;
+        EXPECT_EQ (match.dissimilarity, i == j ? 0.0 : matrix (i, j)) << name << " " << i << ", " << j;
+        EXPECT_DOUBLE_EQ (match.dissimilarity, match.rows.dissimilarity + weights.spectrum * match.spectrum_distance +
+                                                   weights.size * match.size_difference);
+      }
+    // The rolled sheet is nearer its flat sheet than the square of the same area is.
+    EXPECT_LT (matrix (0, 1), matrix (0, 2)) << name;
+  }
+}
+
+TEST (SpectralSignature, DefaultMatchingIgnoresScaleAndTheSizeKeptOneDoesNot)
+{
+  const SampledMesh sheet = sample (rolledSheet (2.0, 1.0, 2.1)), larger = sample (rolledSheet (2.0, 1.0, 2.1, 3.f)),
+                    square = sample (rolledSheet (std::sqrt (2.0), std::sqrt (2.0), 0.0));
+  const SpectralSignature a = signatureOf (sheet), b = signatureOf (larger), c = signatureOf (square);
+  std::string error;
+  SpectralMatch same, other;
+  ASSERT_TRUE (matchSpectralSignatures (a, b, SpectralMatchingWeights (), same, error)) << error;
+  ASSERT_TRUE (matchSpectralSignatures (a, c, SpectralMatchingWeights (), other, error)) << error;
+  EXPECT_LT (same.dissimilarity, 1e-3 * other.dissimilarity);
+  EXPECT_NEAR (same.size_difference, std::log (3.0), 1e-5);
+  ASSERT_TRUE (matchSpectralSignatures (a, b, sizeKeptSpectralWeights (), same, error)) << error;
+  ASSERT_TRUE (matchSpectralSignatures (a, c, sizeKeptSpectralWeights (), other, error)) << error;
+  EXPECT_GT (same.dissimilarity, other.dissimilarity);
+}
+
+TEST (SpectralSignature, FilesRoundTripExactlyAndOtherFilesAreRefusedWithOneLine)
+{
+  const auto folder = test::temporaryFolder ("spectral_signature");
+  const SpectralSignature signature = signatureOf (sample (rolledSheet (2.0, 1.0, 2.1)));
+  const std::string path = (folder / "sheet.pcd").string ();
+  std::string error;
+  ASSERT_TRUE (saveSpectralSignature (path, signature, error)) << error;
+  SpectralSignature loaded;
+  ASSERT_TRUE (loadSpectralSignature (path, loaded, error)) << error;
+  EXPECT_EQ (loaded.rows, signature.rows);
+  EXPECT_EQ (loaded.spectrum, signature.spectrum);
+  EXPECT_EQ (loaded.area, signature.area);
+  SpectralMatch match;
+  ASSERT_TRUE (matchSpectralSignatures (signature, loaded, SpectralMatchingWeights (), match, error)) << error;
+  EXPECT_EQ (match.dissimilarity, 0.0);
+
+  // A GDM signature is told apart from a spectral one both ways.
+  const std::string gdm = (folder / "gdm.pcd").string ();
+  ASSERT_TRUE (saveSignature (gdm, SignatureMatrix::Constant (4, 16, 1.f / 16), error)) << error;
+  EXPECT_FALSE (loadSpectralSignature (gdm, loaded, error));
+  EXPECT_NE (error.find ("is a GDM histogram signature, not a spectral one"), std::string::npos) << error;
+  SignatureMatrix rows;
+  EXPECT_FALSE (loadSignature (path, rows, error));
+
+  // A truncated file, and one whose trailer row was cut off by hand.
+  const std::string cut = (folder / "cut.pcd").string ();
+  std::filesystem::copy_file (path, cut);
+  std::filesystem::resize_file (cut, std::filesystem::file_size (path) / 2);
+  EXPECT_FALSE (loadSpectralSignature (cut, loaded, error));
+  EXPECT_EQ (error.find ('\n'), std::string::npos) << error;
+  SpectralSignature broken;
+  EXPECT_FALSE (unpackSpectralSignature (signature.rows, broken, error));
+  EXPECT_EQ (error, "not a spectral signature of this version's layout");
+}
+
+TEST (SpectralSignature, SignaturesOfDifferentSettingsAreNotMatched)
+{
+  const SampledMesh sheet = sample (rolledSheet (2.0, 1.0, 2.1));
+  SpectralSignatureParameters fewer;
+  fewer.reference.reference_points = 16;
+  SpectralSignatureParameters shorter;
+  shorter.spectrum_eigenvalues = 10;
+  const SpectralSignature a = signatureOf (sheet), b = signatureOf (sheet, fewer), c = signatureOf (sheet, shorter);
+  std::string error;
+  SpectralMatch match;
+  EXPECT_FALSE (matchSpectralSignatures (a, b, SpectralMatchingWeights (), match, error));
+  EXPECT_FALSE (error.empty ());
+  EXPECT_FALSE (matchSpectralSignatures (a, c, SpectralMatchingWeights (), match, error));
+  EXPECT_EQ (error, "spectral signatures with 20 and 10 eigenvalues (or no area) cannot be compared; compute both "
+                    "with the same settings");
+}

@@ -28,6 +28,12 @@ bash bench/tosca24_collection.sh "$data" "$tosca24"
 clouds="$results/tosca76_clouds_collection"
 bash bench/tosca_clouds.sh "$data" "$clouds"
 
+# The default's check: every mesh rescaled by a factor of its own (0.1 to 10, seeded), as a
+# collection in mixed units is; the scale-invariant methods must score as on TOSCA-76.
+rescaled_methods=${PCL_ISOMATCH_RESCALED_METHODS:-spectral,spectral_size,shapedna,shapedna20,fps}
+rescaled="$results/tosca76_rescaled_collection"
+/usr/bin/python3 bench/rescale_meshes.py "$data" "$rescaled"
+
 run () { # run PROTOCOL COLLECTION METHODS
   local protocol=$1 collection=$2 chosen=$3
   shift 3
@@ -40,6 +46,7 @@ run () { # run PROTOCOL COLLECTION METHODS
 run tosca76 "$data" "$methods" "$@"
 run tosca24 "$tosca24" "$methods" "$@"
 run tosca76_clouds "$clouds" "$cloud_methods" "$@"
+run tosca76_rescaled "$rescaled" "$rescaled_methods" "$@"
 
 /usr/bin/python3 bench/write_results_md.py "$results" docs
 echo "wrote docs/RESULTS.md"

@@ -48,7 +48,7 @@ def protocol_section(results, docs, protocol, title):
     out += ["", "`describe s` is the time spent computing descriptors in this run, summed over shapes "
             "(0 where they came from the cache; a method built on the signature of one listed before it, as fps on "
             "fps_area's, counts only its own part); `matrix s` the all-against-all matrix on all cores.", ""]
-    for name in ("fps_area", "fps"):
+    for name in ("spectral", "fps_area", "fps"):
         image = folder / f"dissimilarity_{name}.png"
         if image.exists():
             target = f"results_{protocol}_dissimilarity_{name}.png"
@@ -60,7 +60,7 @@ def protocol_section(results, docs, protocol, title):
         target = f"results_{protocol}_precision_recall.svg"
         shutil.copy(plot, docs / target)
         out += [f"Precision–recall curves (Figure 8): ![{protocol} precision-recall]({target})", ""]
-    for name in ("fps_area", "fps"):
+    for name in ("spectral", "fps_area", "fps"):
         per_class = [r for r in rows(folder / "per_class.csv") if r["method"] == name]
         if per_class:
             out += [f"Per class, {TITLES[name]}:", "", "| class | members | NN | FT | ST |", "|---|---|---|---|---|"]
@@ -213,6 +213,11 @@ def main():
     out += protocol_section(results, docs, "tosca76_clouds",
                             "TOSCA-76 as bare clouds (30,000 x y z points per mesh, `bench/tosca_clouds.sh`, normals "
                             "estimated)")
+    out += protocol_section(results, docs, "tosca76_rescaled",
+                            "TOSCA-76 in mixed units (every mesh rescaled by its own factor from 0.1 to 10, "
+                            "`bench/rescale_meshes.py`, factors in its `factors.csv`): the check of the apps' "
+                            "default, `spectral`, which must score as on TOSCA-76; the size-kept methods "
+                            "must not")
     (docs / "RESULTS.md").write_text("\n".join(out) + "\n")
 
 

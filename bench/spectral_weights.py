@@ -19,7 +19,8 @@ SIZE_WEIGHTS = (0,) + tuple(2.0 ** k for k in range(0, 13))
 
 def library_weight(name):
     """A weight as the library built for this run has it."""
-    source = (pathlib.Path(__file__).resolve().parent.parent / "src" / "spectral_retrieval_methods.cpp").read_text()
+    source = (pathlib.Path(__file__).resolve().parent.parent / "include" / "pcl_isomatch" /
+              "spectral_matching.h").read_text()
     return float(re.search(name + r" = ([0-9.]+);", source).group(1))
 
 
@@ -73,7 +74,8 @@ def section(results):
            "(`shapedna20`); *spectral_size* adds wa × |ln (√A₁ / √A₂)| (`area`). Each weight is the middle of "
            f"those with the highest first tier on the {len(even)} even-numbered shapes (cat0, cat2, …) queried among "
            f"themselves; the {len(odd)} odd-numbered shapes never choose (the odd half's lone wolf is ranked, never a query). The library's constants are "
-           f"kSpectrumWeight = {library_weight('kSpectrumWeight'):g}, kSizeWeight = {library_weight('kSizeWeight'):g}; "
+           f"kDefaultSpectrumWeight = {library_weight('kDefaultSpectrumWeight'):g}, "
+           f"kDefaultSizeWeight = {library_weight('kDefaultSizeWeight'):g}; "
            f"this run chooses ws = {ws:g} (ties: {', '.join(f'{w:g}' for w in ws_ties)}) and wa = {wa:g} "
            f"(ties: {', '.join(f'{w:g}' for w in wa_ties)}).", "",
            "| ws | wa | even NN | even FT | even ST | odd NN | odd FT | odd ST | all NN | all FT | all ST |",

@@ -25,3 +25,7 @@ target_compile_definitions(pcl_isomatch_bench PRIVATE
   PCL_ISOMATCH_BENCH_DEFAULT_CACHE="${CMAKE_CURRENT_BINARY_DIR}/signature_cache"
   PCL_ISOMATCH_BENCH_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   PCL_ISOMATCH_BENCH_BUILD_TYPE="$<CONFIG>")
+
+# The spectral signature's parameter study (bench/spectral_study.sh runs it).
+add_executable(pcl_isomatch_spectral_study spectral_parameter_study.cpp)
+target_link_libraries(pcl_isomatch_spectral_study PRIVATE pcl_isomatch)

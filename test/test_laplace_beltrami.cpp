@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -303,4 +304,32 @@ TEST (LaplaceBeltrami, CoincidentAndNonFinitePointsOfACloudAreLeftOut)
   const Eigen::VectorXd values = eigenpairsOf (laplacian, 11).values;
   for (Eigen::Index k = 1; k < 11; ++k)
     EXPECT_NEAR (values (k), clean (k), 1e-9 * clean (k));
+}
+
+// The solver slices the spectrum of larger operators: on a square grid of 1,089 vertices, whose
+// near x ↔ y symmetry makes many eigenvalues nearly double, it finds every one a dense solver finds (Eigen's,
+// the oracle), each copy included, and M-orthonormal eigenfunctions.
+TEST (LaplaceBeltrami, SlicedSolveFindsEveryEigenvalueADenseSolverFinds)
+{
+  LaplaceBeltramiOperator laplacian;
+  std::string error;
+  ASSERT_TRUE (buildMeshLaplacian (rectangleGrid (1.0, 1.0, 32, 32), laplacian, error)) << error;
+  ASSERT_GE (laplacian.stiffness.rows (), 1000);
+  constexpr int count = 40;
+  const LaplacianEigenpairs eigenpairs = eigenpairsOf (laplacian, count);
+  const Eigen::MatrixXd stiffness (laplacian.stiffness);
+  const Eigen::VectorXd inverse_root_mass = laplacian.mass.cwiseSqrt ().cwiseInverse ();
+  const Eigen::MatrixXd standard = inverse_root_mass.asDiagonal () * stiffness * inverse_root_mass.asDiagonal ();
+  const Eigen::VectorXd dense = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> (standard, Eigen::EigenvaluesOnly)
+                                    .eigenvalues ()
+                                    .head (count);
+  int doubles = 0;
+  for (int k = 0; k < count; ++k)
+  {
+    EXPECT_NEAR (eigenpairs.values (k), dense (k), 1e-8 * std::max (1.0, dense (k))) << k;
+    doubles += k > 0 && std::abs (dense (k) - dense (k - 1)) < 1e-3 * dense (k) ? 1 : 0;
+  }
+  EXPECT_GE (doubles, 8);  // pairs closer than 0.1 %: the case this test is about
+  const Eigen::MatrixXd gram = eigenpairs.vectors.transpose () * laplacian.mass.asDiagonal () * eigenpairs.vectors;
+  EXPECT_LT ((gram - Eigen::MatrixXd::Identity (count, count)).cwiseAbs ().maxCoeff (), 1e-8);
 }

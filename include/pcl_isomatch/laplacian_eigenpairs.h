@@ -25,11 +25,17 @@ struct LaplacianEigenpairs
 };
 
 /** \brief The \a count smallest eigenpairs, by shift-invert Lanczos (Spectra's
-  * SymEigsShiftSolver) on M^-½ S M^-½, whose shifted matrix Eigen's sparse Cholesky factorises.
+  * SymEigsShiftSolver) on M^-½ S M^-½, whose shifted matrices Eigen's sparse LDLᵀ factorises.
   *
-  * The shift is −1 / area, below the spectrum, so the factorisation is positive definite. The
-  * result is deterministic: Spectra starts from a fixed vector. An eigenfunction's sign, and the
-  * basis of a repeated eigenvalue's space, are whatever Lanczos converged to.
+  * Spectrum slicing: a cut c above the count-th eigenvalue is found from Weyl's law and checked
+  * with the inertia of the LDLᵀ of the shifted matrix (its negative pivots count the eigenvalues
+  * below c). Operators of 1,000 rows or more are solved in two slices at once, [0, c/2) about a
+  * shift below the spectrum and [c/2, c) about its centre, one per core; smaller ones in one.
+  * Each slice's count is checked against the inertia, and a slice that falls short is solved
+  * again with more pairs, so every copy of a repeated eigenvalue is found. The result is
+  * deterministic and does not depend on the number of cores: Spectra starts from a fixed vector.
+  * An eigenfunction's sign, and the basis of a repeated eigenvalue's space, are whatever Lanczos
+  * converged to.
   * \param[in] laplacian the operator (of one connected part)
   * \param[in] count K + 1 pairs for K non-zero eigenvalues; at least 1, below the row count
   * \param[out] eigenpairs the pairs

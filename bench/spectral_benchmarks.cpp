@@ -1,8 +1,10 @@
-// BM_PointCloudLaplacian and BM_LaplacianEigenpairs: the Laplace–Beltrami stage of a sampled surface.
+// BM_PointCloudLaplacian and BM_LaplacianEigenpairs: the Laplace–Beltrami stage of a sampled
+// surface; BM_SpectralSignature: the apps' default signature of it as a cloud, every stage.
 #include "benchmark_cases.h"
 
 #include <pcl_isomatch/laplacian_eigenpairs.h>
 #include <pcl_isomatch/point_cloud_laplacian.h>
+#include <pcl_isomatch/spectral_signature.h>
 
 #include <benchmark/benchmark.h>
 
@@ -64,7 +66,26 @@ registerSpectralBenchmarks (BenchmarkInputs &inputs)
       }
     state.counters["eigenpairs"] = kLaplacianEigenpairs;
   });
-  for (auto *benchmark : {laplacian, eigenpairs})
+  // A cloud without its mesh: the signature builds the cloud's own Laplacian on its thinned points.
+  auto *signature = benchmark::RegisterBenchmark ("BM_SpectralSignature", [&inputs] (benchmark::State &state) {
+    pcl::PointCloud<pcl::PointNormal>::Ptr surface (new pcl::PointCloud<pcl::PointNormal>);
+    std::string error;
+    if (!inputs.sampleShape (inputs.signatureShape (), static_cast<std::size_t> (state.range (0)), *surface, error))
+    {
+      state.SkipWithError (error.c_str ());
+      return;
+    }
+    SpectralSignature computed;
+    for (auto _ : state)
+      if (!computeSpectralSignature (surface, nullptr, 0.0, SpectralSignatureParameters (), computed, error))
+      {
+        state.SkipWithError (error.c_str ());
+        break;
+      }
+    state.counters["reference_s"] = computed.reference_seconds;
+    state.counters["eigenpair_s"] = computed.eigenpair_seconds;
+  });
+  for (auto *benchmark : {laplacian, eigenpairs, signature})
   {
     for (const int points : kLaplacianPoints)
       benchmark->Arg (points);

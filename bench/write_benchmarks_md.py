@@ -397,16 +397,36 @@ def spectral_section(cases, scipy_eigsh):
                      f"{peer['max_relative_difference']:.1e}" if peer else "–", runs_note(eigenpairs)])
     if not rows:
         return []
+    signature_rows = []
+    peer = case_or_none(cases, "BM_Signature/30000")
+    for points in (10000, 30000):
+        ours = case_or_none(cases, f"BM_SpectralSignature/{points}")
+        if ours:
+            signature_rows.append([f"{points:,}", seconds(ours["real_s"]), seconds(ours["cpu_s"]),
+                                   seconds(ours["reference_s"]), seconds(ours["eigenpair_s"]),
+                                   seconds(peer["real_s"]) if peer else "–",
+                                   f"{peer['real_s'] / ours['real_s']:.2f}" if peer else "–", runs_note(ours)])
+    signature_part = []
+    if signature_rows:
+        signature_part = [
+            "The whole spectral signature of the same surface given as a cloud (`computeSpectralSignature`, the "
+            "apps' default: eSIG and 128 farthest reference points, the cloud's Laplacian on at most 10,000 of its "
+            "points with its 51 eigenpairs, heat kernel rows, spectrum, estimated area), against the GDM signature "
+            "of 30,000 points (BM_Signature/30000, all cores) of the same run. The stage columns are the last "
+            "iteration's. The issue's target is 1.5 s at 30,000 points.", "",
+            table(["Points", "Spectral signature", "CPU", "eSIG + reference points", "Laplacian + eigenpairs",
+                   "GDM signature 30k", "GDM / spectral", "Runs"], signature_rows), ""]
     return ["## Laplace–Beltrami eigenpairs", "",
             "The point-cloud Laplacian (`buildPointCloudLaplacian`, k = 30) of the signature shape's sampled "
             "surface and its 51 smallest eigenpairs (`computeLaplacianEigenpairs`: Spectra's shift-invert "
-            "Lanczos over Eigen's sparse LDLᵀ, one thread), against SciPy's `eigsh` (ARPACK, shift-invert "
-            "with SuperLU, the same shift) on the very matrices, dumped by `pcl_isomatch_bench "
+            "Lanczos over Eigen's sparse LDLᵀ, the spectrum cut in two slices by the inertia of the shifted "
+            "matrices and the slices solved on two threads at once), against SciPy's `eigsh` (ARPACK, "
+            "shift-invert with SuperLU, one shift below the spectrum) on the very matrices, dumped by `pcl_isomatch_bench "
             "--dump_laplacians` (`bench/scipy_eigsh.py`). Ratios above 1 mean we are faster; the last "
             "number column is the largest relative difference between SciPy's eigenvalues and ours. "
             "The issue's target is 1 s for 50 eigenpairs of a 30,000-point surface.", "",
             table(["Points", "Laplacian", "Eigenpairs", "CPU", "SciPy eigsh", "SciPy CPU", "SciPy / ours",
-                   "Eigenvalues differ", "Runs"], rows), ""]
+                   "Eigenvalues differ", "Runs"], rows), ""] + signature_part
 
 
 def main():

@@ -126,7 +126,7 @@ run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$large_repet
 # The Laplace–Beltrami stage, then SciPy's eigsh on the very Laplacians it solved.
 run "$bench" "${common[@]}" --dump_laplacians="$results/laplacians"
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" \
-  --benchmark_filter='^BM_(PointCloudLaplacian|LaplacianEigenpairs)/' --benchmark_out="$results/spectral.json"
+  --benchmark_filter='^BM_(PointCloudLaplacian|LaplacianEigenpairs|SpectralSignature)/' --benchmark_out="$results/spectral.json"
 run /usr/bin/python3 "$root/bench/scipy_eigsh.py" "$results/laplacians" "$results/scipy_eigsh.json" \
   --repetitions "$repetitions"
 

@@ -199,7 +199,10 @@ def main():
            "alone*), plus a weight times the ShapeDNA distance of the 20 smallest eigenvalues; *+ area* adds "
            "a weight times |ln (√A₁ / √A₂)|. The weights are chosen on the even-numbered TOSCA-76 shapes "
            "(*Weights of the spectral matching method* below). A mesh gives its own cotangent Laplacian; a "
-           "cloud, the Laplacian of local tangent-plane triangulations of at most 10,000 of its points.", ""]
+           "cloud, the Laplacian of local tangent-plane triangulations of at most 10,000 of its points. "
+           "*Spectral matching* is the default of the apps (`-method spectral`, `spectral_signature.h`); "
+           "[SPECTRAL_STUDY.md](SPECTRAL_STUDY.md) varies its settings one at a time, chosen on the even-numbered "
+           "shapes.", ""]
     out += protocol_section(results, docs, "tosca24", "TOSCA-24 (the paper's protocol size)")
     out += ["The paper's Table 1 on its own 24 surfel models (not the same meshes) for comparison:", "",
             "| method | NN | RP | BEP | P50 | P100 |", "|---|---|---|---|---|---|"]

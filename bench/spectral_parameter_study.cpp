@@ -29,9 +29,8 @@ namespace
 {
 using namespace pcl::isomatch;
 
-// The most eigenpairs any setting sums over, and the most reference points any takes.
+// The most eigenpairs any setting sums over.
 constexpr int kMostEigenpairs = 101;
-constexpr int kMostReferencePoints = 256;
 // The weights of the ShapeDNA term scored for every setting: powers of two across the range where
 // either part dominates (δh of the rows is tenths, a ShapeDNA distance units).
 const std::vector<double> kSpectrumWeights = {0,        1.0 / 256, 1.0 / 128, 1.0 / 64, 1.0 / 32, 1.0 / 16, 0.125,
@@ -171,11 +170,7 @@ loadShapes (const std::string &folder, std::vector<Shape> &shapes, std::string &
               computeSurfaceEigenpairs (shape.points, report.mesh, most, shape.eigenpairs, shape_error);
     shape.mesh = report.mesh;
     shape.area = report.mesh_area;
-    SignatureParameters reference = most.reference;
-    reference.reference_points = kMostReferencePoints;
-    reference.histogram_source = HistogramSource::REFERENCE_POINTS;
-    reference.histogram_range = HistogramRange::MAXIMUM;
-    reference.local_bins = reference.centrality_classes = reference.spectrum_values = 0;
+    SignatureParameters reference = spectralReferenceParameters (most);
     reference.threads = 1;
     for (const int n : {32, 64, 128, 256})
     {

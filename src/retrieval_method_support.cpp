@@ -12,12 +12,6 @@ namespace isomatch
 {
 namespace detail
 {
-namespace
-{
-// The neighbour whose distance sets each point's share of the surface area (estimateSurfaceArea).
-constexpr int kAreaNeighbour = 8;
-} // namespace
-
 bool
 sharedSignature (const ShapeSurface &surface, const SignatureParameters &parameters, SignatureResult &result,
                  std::string &error)
@@ -53,10 +47,10 @@ gdmOnly (SignatureParameters parameters, int reference_points)
 bool
 describeArea (const ShapeSurface &surface, double &area, std::string &error)
 {
-  area = surface.mesh_area > 0.0 ? surface.mesh_area : estimateSurfaceArea (*surface.points, kAreaNeighbour);
+  area = surface.mesh_area > 0.0 ? surface.mesh_area : estimateSurfaceArea (*surface.points, kDefaultAreaNeighbour);
   if (area > 0.0 && std::isfinite (area))
     return true;
-  error = "its surface area is zero or cannot be estimated (fewer than " + std::to_string (kAreaNeighbour + 1) +
+  error = "its surface area is zero or cannot be estimated (fewer than " + std::to_string (kDefaultAreaNeighbour + 1) +
           " distinct points)";
   return false;
 }
@@ -64,7 +58,7 @@ describeArea (const ShapeSurface &surface, double &area, std::string &error)
 std::string
 describeAreaSource ()
 {
-  return "area=mesh,else_estimate_k=" + std::to_string (kAreaNeighbour);
+  return "area=mesh,else_estimate_k=" + std::to_string (kDefaultAreaNeighbour);
 }
 
 bool

@@ -35,6 +35,18 @@ isSpectralSignatureFile (const std::string &path)
   return isSignatureFile (path) && detail::readPcdFieldNames (path, fields) &&
          std::find (fields.begin (), fields.end (), detail::kSpectralSignatureField) != fields.end ();
 }
+
+// The surface a signature is computed from, with what loading it did in the report; null on failure.
+pcl::PointCloud<pcl::PointNormal>::Ptr
+loadSignatureSurface (const std::string &path, const SignatureOptions &options, SignatureSourceReport &report,
+                      std::string &error)
+{
+  pcl::PointCloud<pcl::PointNormal>::Ptr surface (new pcl::PointCloud<pcl::PointNormal>);
+  if (!loadSurface (path, options.surface, *surface, error, &report.surface))
+    return nullptr;
+  report.surface_points = surface->size ();
+  return surface;
+}
 } // namespace
 
 bool
@@ -54,11 +66,9 @@ obtainSignature (const std::string &path, const SignatureOptions &options,
     return loadSignature (path, signature, error);
   }
 
-  pcl::PointCloud<pcl::PointNormal>::Ptr surface (new pcl::PointCloud<pcl::PointNormal>);
-  if (!loadSurface (path, options.surface, *surface, error, &report.surface))
+  const pcl::PointCloud<pcl::PointNormal>::Ptr surface = loadSignatureSurface (path, options, report, error);
+  if (!surface)
     return false;
-  report.surface_points = surface->size ();
-
   SignatureResult result;
   if (!computeSignature (surface, options.signature, result, error))
   {
@@ -83,10 +93,9 @@ obtainSpectralSignature (const std::string &path, const SignatureOptions &option
     return loadSpectralSignature (path, signature, error);
   }
 
-  pcl::PointCloud<pcl::PointNormal>::Ptr surface (new pcl::PointCloud<pcl::PointNormal>);
-  if (!loadSurface (path, options.surface, *surface, error, &report.surface))
+  const pcl::PointCloud<pcl::PointNormal>::Ptr surface = loadSignatureSurface (path, options, report, error);
+  if (!surface)
     return false;
-  report.surface_points = surface->size ();
   if (!computeSpectralSignature (surface, report.surface.mesh, report.surface.mesh_area, options.spectral, signature,
                                  error))
   {

@@ -100,8 +100,9 @@ public:
     SignatureResult reference;
     LaplacianEigenpairs eigenpairs;
     double area = 0.0;
-    SignatureParameters reference_parameters = gdmOnly (parameters_.reference, parameters_.reference.reference_points);
-    reference_parameters.sampling = SamplingMethod::FARTHEST_POINT;
+    // One shape per thread: the retrieval parallelises over shapes.
+    SignatureParameters reference_parameters = spectralReferenceParameters (parameters_);
+    reference_parameters.threads = 1;
     if (!sharedSignature (surface, reference_parameters, reference, error) ||
         !sharedEigenpairs (surface, parameters_, eigenpairs, error) || !describeArea (surface, area, error))
       return false;

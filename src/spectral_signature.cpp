@@ -23,23 +23,6 @@ namespace isomatch
 {
 namespace
 {
-// The neighbour whose distance sets each point's share of a cloud's estimated area.
-constexpr int kAreaNeighbour = 8;
-
-// The reference points need only the graph and the GDM of the farthest points, not the
-// histograms of distances to the whole surface.
-SignatureParameters
-referenceOnly (SignatureParameters parameters)
-{
-  parameters.sampling = SamplingMethod::FARTHEST_POINT;
-  parameters.histogram_source = HistogramSource::REFERENCE_POINTS;
-  parameters.histogram_range = HistogramRange::MAXIMUM;
-  parameters.local_bins = 0;
-  parameters.centrality_classes = 0;
-  parameters.spectrum_values = 0;
-  return parameters;
-}
-
 // The eigenpairs' row nearest to each reference point: the operator is on the mesh's vertices,
 // or on the points it kept, and the reference points are surfels.
 std::vector<int>
@@ -86,6 +69,19 @@ spectrumRows (Eigen::Index eigenvalues, Eigen::Index columns)
 }
 } // namespace
 
+SignatureParameters
+spectralReferenceParameters (const SpectralSignatureParameters &parameters)
+{
+  SignatureParameters reference = parameters.reference;
+  reference.sampling = SamplingMethod::FARTHEST_POINT;
+  reference.histogram_source = HistogramSource::REFERENCE_POINTS;
+  reference.histogram_range = HistogramRange::MAXIMUM;
+  reference.local_bins = 0;
+  reference.centrality_classes = 0;
+  reference.spectrum_values = 0;
+  return reference;
+}
+
 std::string
 describeSurfaceEigenpairs (const SpectralSignatureParameters &parameters)
 {
@@ -98,10 +94,10 @@ std::string
 describeSpectralSignatureParameters (const SpectralSignatureParameters &parameters)
 {
   std::ostringstream line;
-  line << "spectral_signature " << describeSignatureParameters (referenceOnly (parameters.reference)) << " "
+  line << "spectral_signature " << describeSignatureParameters (spectralReferenceParameters (parameters)) << " "
        << describeSurfaceEigenpairs (parameters) << " hks_times=" << parameters.heat_kernel_times << "x" << parameters.longest_time_share
        << " unit_area row_sum_1 shapedna=" << parameters.spectrum_eigenvalues
-       << " area=mesh,else_estimate_k=" << kAreaNeighbour;
+       << " area=mesh,else_estimate_k=" << kDefaultAreaNeighbour;
   return line.str ();
 }
 
@@ -173,14 +169,14 @@ computeSpectralSignature (const pcl::PointCloud<pcl::PointNormal>::ConstPtr &poi
   }
   const auto start = std::chrono::steady_clock::now ();
   SignatureResult reference;
-  if (!computeSignature (points, referenceOnly (parameters.reference), reference, error))
+  if (!computeSignature (points, spectralReferenceParameters (parameters), reference, error))
     return false;
   const auto referenced = std::chrono::steady_clock::now ();
   LaplacianEigenpairs eigenpairs;
   if (!computeSurfaceEigenpairs (points, mesh, parameters, eigenpairs, error))
     return false;
   const auto solved = std::chrono::steady_clock::now ();
-  const double area = mesh_area > 0.0 ? mesh_area : estimateSurfaceArea (*points, kAreaNeighbour);
+  const double area = mesh_area > 0.0 ? mesh_area : estimateSurfaceArea (*points, kDefaultAreaNeighbour);
   if (!(area > 0.0 && std::isfinite (area)))
   {
     error = "its surface area is zero or cannot be estimated";

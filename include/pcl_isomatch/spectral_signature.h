@@ -55,6 +55,12 @@ struct SpectralSignatureParameters
   }
 };
 
+/** \brief The GDM pipeline settings that pick the spectral signature's reference points: the
+  * reference point graph and farthest point sampling of \a parameters.reference, with only the GDM
+  * of the reference points computed (no histograms of distances to the whole surface). */
+SignatureParameters
+spectralReferenceParameters (const SpectralSignatureParameters &parameters);
+
 /** \brief One line naming every setting the spectral signature depends on, e.g. for a cache key. */
 std::string
 describeSpectralSignatureParameters (const SpectralSignatureParameters &parameters);

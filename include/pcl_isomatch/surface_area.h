@@ -7,6 +7,10 @@ namespace pcl
 {
 namespace isomatch
 {
+/** \brief The neighbour whose distance sets each point's share of a cloud's estimated area, in
+  * every method that estimates one. */
+constexpr int kDefaultAreaNeighbour = 8;
+
 /** \brief Estimate the area of the surface a point cloud samples, from its points alone.
   *
   * Each point stands for the disc reaching to its k-th nearest other point divided by k:
@@ -26,7 +30,7 @@ namespace isomatch
   * \return the area in squared units of the cloud, 0 with fewer than k + 1 finite points
   */
 double
-estimateSurfaceArea (const pcl::PointCloud<pcl::PointNormal> &cloud, int k = 8);
+estimateSurfaceArea (const pcl::PointCloud<pcl::PointNormal> &cloud, int k = kDefaultAreaNeighbour);
 
 /** \brief |ln (√A₁ / √A₂)|: how many e-folds of length two surfaces of areas A₁, A₂ differ by,
   * the size term of the methods that keep size. */

@@ -62,6 +62,26 @@ heatKernelRowTimes (const SpectralSignatureParameters &parameters)
   return Eigen::VectorXd::LinSpaced (parameters.heat_kernel_times, std::log (first), std::log (last)).array ().exp ();
 }
 
+std::string
+describeRows (const SpectralSignatureParameters &parameters)
+{
+  std::ostringstream line;
+  if (parameters.row_kind == SpectralRowKind::WAVE_KERNEL)
+    line << "wks_energies=" << parameters.wave_kernel_energies;
+  else
+    line << "hks_times=" << parameters.heat_kernel_times << "x" << parameters.longest_time_share;
+  return line.str ();
+}
+
+Eigen::MatrixXd
+kernelRows (const LaplacianEigenpairs &eigenpairs, const std::vector<int> &rows,
+            const SpectralSignatureParameters &parameters)
+{
+  if (parameters.row_kind == SpectralRowKind::WAVE_KERNEL)
+    return waveKernelSignature (eigenpairs, rows, parameters.wave_kernel_energies, SpectralScale::UNIT_AREA);
+  return heatKernelSignature (eigenpairs, rows, heatKernelRowTimes (parameters), SpectralScale::UNIT_AREA);
+}
+
 Eigen::Index
 spectrumRows (Eigen::Index eigenvalues, Eigen::Index columns)
 {
@@ -95,8 +115,7 @@ describeSpectralSignatureParameters (const SpectralSignatureParameters &paramete
 {
   std::ostringstream line;
   line << "spectral_signature " << describeSignatureParameters (spectralReferenceParameters (parameters)) << " "
-       << describeSurfaceEigenpairs (parameters) << " hks_times=" << parameters.heat_kernel_times << "x" << parameters.longest_time_share
-       << " unit_area row_sum_1 shapedna=" << parameters.spectrum_eigenvalues
+       << describeSurfaceEigenpairs (parameters) << " " << describeRows (parameters) << " unit_area row_sum_1 shapedna=" << parameters.spectrum_eigenvalues
        << " area=mesh,else_estimate_k=" << kDefaultAreaNeighbour;
   return line.str ();
 }
@@ -142,8 +161,7 @@ assembleSpectralSignature (const pcl::PointCloud<pcl::PointNormal> &points, cons
   LaplacianEigenpairs used = eigenpairs;
   used.values.conservativeResize (parameters.eigenpairs);
   used.vectors.conservativeResize (Eigen::NoChange, parameters.eigenpairs);
-  Eigen::MatrixXd rows = heatKernelSignature (used, nearestRows (points, mesh, used, reference_indices),
-                                              heatKernelRowTimes (parameters), SpectralScale::UNIT_AREA);
+  Eigen::MatrixXd rows = kernelRows (used, nearestRows (points, mesh, used, reference_indices), parameters);
   rows = rows.array ().colwise () / rows.rowwise ().sum ().array ();
   signature = SpectralSignature ();
   signature.rows = rows.cast<float> ();
@@ -160,11 +178,11 @@ computeSpectralSignature (const pcl::PointCloud<pcl::PointNormal>::ConstPtr &poi
                           const SpectralSignatureParameters &parameters, SpectralSignature &signature,
                           std::string &error)
 {
-  if (parameters.heat_kernel_times < 2 || parameters.spectrum_eigenvalues < 1 ||
+  if (parameters.heat_kernel_times < 2 || parameters.wave_kernel_energies < 2 || parameters.spectrum_eigenvalues < 1 ||
       parameters.eigenpairs <= parameters.spectrum_eigenvalues || !(parameters.longest_time_share > 0.0))
   {
-    error = "the spectral signature needs at least 2 diffusion times, at least 1 eigenvalue in its spectrum, more "
-            "eigenpairs than that and a positive longest time";
+    error = "the spectral signature needs at least 2 diffusion times or energies, at least 1 eigenvalue in its "
+            "spectrum, more eigenpairs than that and a positive longest time";
     return false;
   }
   const auto start = std::chrono::steady_clock::now ();

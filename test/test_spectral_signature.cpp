@@ -175,6 +175,39 @@ TEST (SpectralSignature, DefaultMatchingIgnoresScaleAndTheSizeKeptOneDoesNot)
   EXPECT_GT (same.dissimilarity, other.dissimilarity);
 }
 
+// The wave kernel rows: E energies, normalised, scale-invariant, and the rolled sheet nearer its
+// flat self than the square, which its spectrum alone must not decide.
+TEST (SpectralSignature, WaveKernelRowsHaveTheirEnergiesAndKeepTheSheetsApart)
+{
+  SpectralSignatureParameters parameters;
+  parameters.reference.reference_points = 32;
+  parameters.row_kind = SpectralRowKind::WAVE_KERNEL;
+  parameters.wave_kernel_energies = 12;
+  const SampledMesh rolled = sample (rolledSheet (2.0, 1.0, 2.1)), larger = sample (rolledSheet (2.0, 1.0, 2.1, 3.f));
+  const std::vector<SampledMesh> sheets = threeSheets ();
+  const SpectralSignature a = signatureOf (rolled, parameters), b = signatureOf (larger, parameters);
+  ASSERT_EQ (a.rows.rows (), 32);
+  ASSERT_EQ (a.rows.cols (), 12);
+  for (Eigen::Index r = 0; r < a.rows.rows (); ++r)
+    EXPECT_NEAR (a.rows.row (r).sum (), 1.f, 1e-5f);
+  EXPECT_NE (describeSpectralSignatureParameters (parameters),
+             describeSpectralSignatureParameters (SpectralSignatureParameters ()));
+
+  SpectralMatchingWeights rows_alone;
+  rows_alone.spectrum = 0.0;
+  std::string error;
+  SpectralMatch scaled, flat, square;
+  ASSERT_TRUE (matchSpectralSignatures (a, b, rows_alone, scaled, error)) << error;
+  ASSERT_TRUE (matchSpectralSignatures (signatureOf (sheets[0], parameters), signatureOf (sheets[1], parameters),
+                                        rows_alone, flat, error))
+      << error;
+  ASSERT_TRUE (matchSpectralSignatures (signatureOf (sheets[1], parameters), signatureOf (sheets[2], parameters),
+                                        rows_alone, square, error))
+      << error;
+  EXPECT_LT (scaled.dissimilarity, 1e-3 * square.dissimilarity);
+  EXPECT_LT (flat.dissimilarity, square.dissimilarity);
+}
+
 TEST (SpectralSignature, FilesRoundTripExactlyAndOtherFilesAreRefusedWithOneLine)
 {
   const auto folder = test::temporaryFolder ("spectral_signature");

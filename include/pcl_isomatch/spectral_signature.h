@@ -27,6 +27,15 @@ constexpr int kDefaultSpectralReferencePoints = 128;
   * docs/RESULTS.md; chosen on all 76 shapes, so not a held-out choice). */
 constexpr int kDefaultSpectrumEigenvalues = 20;
 
+/** \brief What each reference point's row of the spectral signature holds. */
+enum class SpectralRowKind
+{
+  /** The heat kernel signature at T diffusion times (Sun, Ovsjanikov & Guibas 2009). */
+  HEAT_KERNEL,
+  /** The wave kernel signature at E log-energies (Aubry, Schlickewei & Cremers 2011). */
+  WAVE_KERNEL
+};
+
 /** \brief The settings of the spectral signature: the paper's architecture with spectral rows. */
 struct SpectralSignatureParameters
 {
@@ -35,11 +44,16 @@ struct SpectralSignatureParameters
   SignatureParameters reference = defaultReference ();
   /** Laplace–Beltrami eigenpairs, the zero one included: the heat kernel rows sum over them. */
   int eigenpairs = 51;
-  /** T diffusion times per row, log-spaced in the unit-area form between the time at which the
+  /** What the rows hold; the heat kernel ranks TOSCA-76 better (docs/SPECTRAL_STUDY.md). */
+  SpectralRowKind row_kind = SpectralRowKind::HEAT_KERNEL;
+  /** T diffusion times per row of the heat kernel, log-spaced in the unit-area form between the time at which the
     * last eigenfunction and, times longest_time_share, the first has decayed by 10⁻⁴
     * (Sun et al.'s 4 ln 10 / λ, with λ from Weyl's law): the same times for every shape. */
   int heat_kernel_times = 8;
   double longest_time_share = 0.25;
+  /** E energies per row of the wave kernel, spread over the log-eigenvalues summed
+    * (waveKernelSignature). */
+  int wave_kernel_energies = 16;
   /** K: the global term's eigenvalues (ShapeDNA times the area). */
   int spectrum_eigenvalues = kDefaultSpectrumEigenvalues;
   /** A cloud's Laplacian is built on at most this many of its points (PoissonDiskThinning), on
@@ -65,12 +79,13 @@ spectralReferenceParameters (const SpectralSignatureParameters &parameters);
 std::string
 describeSpectralSignatureParameters (const SpectralSignatureParameters &parameters);
 
-/** \brief A shape's spectral signature: one heat kernel row per reference point, matched one to
+/** \brief A shape's spectral signature: one heat or wave kernel row per reference point, matched one to
   * one as the GDM histograms are, and two global terms. Every part is isometry-invariant and,
   * but for the area, invariant to scale. */
 struct SpectralSignature
 {
-  /** N × T: the unit-area heat kernel signature of each reference point, normalised to sum 1. */
+  /** N × T (or N × E): the unit-area heat (wave) kernel signature of each reference point,
+    * normalised to sum 1. */
   SignatureMatrix rows;
   /** K eigenvalues times the area (the scale-invariant ShapeDNA). */
   Eigen::VectorXd spectrum;

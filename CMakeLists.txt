@@ -9,10 +9,16 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# Built as a subdirectory of another project, only the library and its tools are built by default.
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(PCL_ISOMATCH_IS_TOP_LEVEL ON)
+else()
+  set(PCL_ISOMATCH_IS_TOP_LEVEL OFF)
+endif()
 option(BUILD_SHARED_LIBS "Build pcl_isomatch as a shared library, as PCL itself is" ON)
 option(PCL_ISOMATCH_BUILD_APPS "Build the pcl_isomatch_* command-line tools" ON)
-option(PCL_ISOMATCH_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(PCL_ISOMATCH_BUILD_BENCHMARKS "Build the Google Benchmark binary pcl_isomatch_bench" ON)
+option(PCL_ISOMATCH_BUILD_TESTS "Build the GoogleTest suite" ${PCL_ISOMATCH_IS_TOP_LEVEL})
+option(PCL_ISOMATCH_BUILD_BENCHMARKS "Build the Google Benchmark binary pcl_isomatch_bench" ${PCL_ISOMATCH_IS_TOP_LEVEL})
 
 include(GNUInstallDirs)
 include(cmake/pcl_isomatchDependencies.cmake)
@@ -21,7 +27,11 @@ include(cmake/pcl_isomatchSanitizers.cmake)
 file(GLOB PCL_ISOMATCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(pcl_isomatch ${PCL_ISOMATCH_SOURCES})
 add_library(pcl_isomatch::pcl_isomatch ALIAS pcl_isomatch)
-set_target_properties(pcl_isomatch PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Before 1.0 every minor version may change the ABI.
+set_target_properties(pcl_isomatch PROPERTIES
+  POSITION_INDEPENDENT_CODE ON
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_include_directories(pcl_isomatch PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

@@ -18,12 +18,13 @@
   <depend>libpcl-dev</depend>
   <depend>libflann-dev</depend>
   <depend>libeigen3-dev</depend>
-  <depend>libboost-graph-dev</depend>
   <!-- Spectra's shift-invert Lanczos gives the Laplace–Beltrami eigenpairs (a build dependency:
        header only, used by the library's sources, not by its installed headers). -->
   <build_depend>libspectra-dev</build_depend>
 
   <test_depend>libgtest-dev</test_depend>
+  <!-- Boost.Graph's Dijkstra is the independent oracle of the shortest-path tests. -->
+  <test_depend>libboost-graph-dev</test_depend>
   <!-- LEMON's min-cost flow is the independent oracle of the assignment solver's test. -->
   <test_depend>liblemon-dev</test_depend>
 

@@ -3,6 +3,8 @@ file(GLOB PCL_ISOMATCH_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 foreach(app_source ${PCL_ISOMATCH_APP_SOURCES})
   get_filename_component(app_name ${app_source} NAME_WE)
   add_executable(${app_name} ${app_source})
-  target_link_libraries(${app_name} PRIVATE pcl_isomatch)
+  target_link_libraries(${app_name} PRIVATE pcl_isomatch pcl_io)
+  # Installed, a tool finds the library beside it in the prefix, wherever the prefix is moved.
+  set_target_properties(${app_name} PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
   install(TARGETS ${app_name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endforeach()

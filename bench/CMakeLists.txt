@@ -18,7 +18,8 @@ add_executable(pcl_isomatch_bench
   shortest_path_benchmarks.cpp
   signature_benchmarks.cpp
   spectral_benchmarks.cpp)
-target_link_libraries(pcl_isomatch_bench PRIVATE pcl_isomatch benchmark::benchmark)
+find_package(Boost REQUIRED)
+target_link_libraries(pcl_isomatch_bench PRIVATE pcl_isomatch pcl_io Boost::headers benchmark::benchmark)
 # BM_BoostDijkstra times the tests' own Boost oracle (test/boost_dijkstra_oracle.h) as the peer.
 target_include_directories(pcl_isomatch_bench PRIVATE ${PROJECT_SOURCE_DIR}/test)
 target_compile_definitions(pcl_isomatch_bench PRIVATE
@@ -28,4 +29,4 @@ target_compile_definitions(pcl_isomatch_bench PRIVATE
 
 # The spectral signature's parameter study (bench/spectral_study.sh runs it).
 add_executable(pcl_isomatch_spectral_study spectral_parameter_study.cpp)
-target_link_libraries(pcl_isomatch_spectral_study PRIVATE pcl_isomatch)
+target_link_libraries(pcl_isomatch_spectral_study PRIVATE pcl_isomatch pcl_io)

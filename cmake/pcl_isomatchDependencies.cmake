@@ -1,13 +1,15 @@
 # The dependencies of the library, shared by the build and by the installed package config.
-# Only the PCL components the library uses are requested, so visualization is not required.
-set(PCL_ISOMATCH_PCL_COMPONENTS common io search kdtree features)
+# The public headers include PCL's common, search, kdtree and features; only the sources read and
+# write files with pcl_io, so it is private and a consumer of the shared library does not need it
+# (nor the VTK, OpenNI and libusb it pulls in).
+set(PCL_ISOMATCH_PCL_PUBLIC_COMPONENTS common search kdtree features)
+set(PCL_ISOMATCH_PCL_COMPONENTS ${PCL_ISOMATCH_PCL_PUBLIC_COMPONENTS} io)
 
 find_package(PCL 1.13 REQUIRED COMPONENTS ${PCL_ISOMATCH_PCL_COMPONENTS})
-find_package(Boost REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 function(pcl_isomatch_link_dependencies target)
-  target_include_directories(${target} SYSTEM PUBLIC ${PCL_INCLUDE_DIRS} ${Boost_INCLUDE_DIRS})
-  target_compile_definitions(${target} PUBLIC ${PCL_DEFINITIONS})
-  target_link_libraries(${target} PUBLIC ${PCL_LIBRARIES} OpenMP::OpenMP_CXX)
+  target_link_libraries(${target}
+    PUBLIC pcl_common pcl_search pcl_kdtree pcl_features OpenMP::OpenMP_CXX
+    PRIVATE pcl_io)
 endfunction()

@@ -12,6 +12,13 @@ install(EXPORT pcl_isomatchTargets
   NAMESPACE pcl_isomatch::
   DESTINATION ${PCL_ISOMATCH_CMAKE_DIR})
 
+# A static library carries its private dependencies into the consumer's link.
+if(BUILD_SHARED_LIBS)
+  set(PCL_ISOMATCH_CONSUMER_PCL_COMPONENTS ${PCL_ISOMATCH_PCL_PUBLIC_COMPONENTS})
+else()
+  set(PCL_ISOMATCH_CONSUMER_PCL_COMPONENTS ${PCL_ISOMATCH_PCL_COMPONENTS})
+endif()
+string(REPLACE ";" " " PCL_ISOMATCH_CONSUMER_PCL_COMPONENTS "${PCL_ISOMATCH_CONSUMER_PCL_COMPONENTS}")
 configure_package_config_file(cmake/pcl_isomatchConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/pcl_isomatchConfig.cmake
   INSTALL_DESTINATION ${PCL_ISOMATCH_CMAKE_DIR})

@@ -3,8 +3,6 @@
 #include <pcl/common/point_tests.h>
 #include <pcl/search/kdtree.h>
 
-#include <boost/math/constants/constants.hpp>
-
 #include <algorithm>
 #include <cmath>
 
@@ -48,7 +46,7 @@ estimateSurfaceArea (const pcl::PointCloud<pcl::PointNormal> &cloud, int k)
     }
     sum += squared_radius;
   }
-  return boost::math::double_constants::pi * sum / k;
+  return M_PI * sum / k;
 }
 
 double

@@ -1,21 +1,32 @@
 # One GoogleTest executable per test/test_<stage>.cpp, each registered with CTest.
 find_package(GTest REQUIRED)
+# Boost.Graph's Dijkstra is the shortest-path tests' oracle (boost_dijkstra_oracle.h).
+find_package(Boost REQUIRED)
 include(GoogleTest)
 
 file(GLOB PCL_ISOMATCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+find_package(lemon QUIET)
+if(NOT lemon_FOUND)
+  list(REMOVE_ITEM PCL_ISOMATCH_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_linear_assignment_lemon.cpp)
+endif()
 foreach(test_source ${PCL_ISOMATCH_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
-  target_link_libraries(${test_name} PRIVATE pcl_isomatch GTest::gtest_main)
+  target_link_libraries(${test_name} PRIVATE pcl_isomatch pcl_io Boost::headers GTest::gtest_main)
   gtest_discover_tests(${test_name} DISCOVERY_MODE PRE_TEST
     PROPERTIES ENVIRONMENT "PCL_ISOMATCH_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}")
 endforeach()
 
-# test_linear_assignment checks the solver against LEMON's min-cost flow, a test-only oracle.
-find_package(lemon QUIET)
-if(NOT lemon_FOUND)
-  message(FATAL_ERROR "test_linear_assignment needs LEMON as its oracle: install liblemon-dev, "
-                      "or configure with -DPCL_ISOMATCH_BUILD_TESTS=OFF")
+# test_linear_assignment_lemon checks the solver against LEMON's min-cost flow, a test-only
+# oracle for matrices too large for brute force. Without LEMON it is not built, and CTest reports
+# it skipped rather than passing by not running.
+if(lemon_FOUND)
+  target_include_directories(test_linear_assignment_lemon SYSTEM PRIVATE ${LEMON_INCLUDE_DIRS})
+  target_link_libraries(test_linear_assignment_lemon PRIVATE ${LEMON_LIBRARIES})
+else()
+  message(WARNING "LEMON not found (Debian: liblemon-dev): the assignment solver's network simplex "
+                  "oracle tests are skipped")
+  add_test(NAME LinearAssignment.NetworkSimplexOracleNeedsLEMON
+    COMMAND ${CMAKE_COMMAND} -E echo "skipped: install liblemon-dev to check the solver against LEMON")
+  set_tests_properties(LinearAssignment.NetworkSimplexOracleNeedsLEMON PROPERTIES DISABLED TRUE)
 endif()
-target_include_directories(test_linear_assignment SYSTEM PRIVATE ${LEMON_INCLUDE_DIRS})
-target_link_libraries(test_linear_assignment PRIVATE ${LEMON_LIBRARIES})

@@ -1,12 +1,8 @@
-#include <pcl_isomatch/chi_square_distance.h>
-#include <pcl_isomatch/linear_assignment.h>
+#include "assignment_test_costs.h"
 
 #include "../src/assignment_kernels.h"
 
 #include <gtest/gtest.h>
-
-#include <lemon/network_simplex.h>
-#include <lemon/smart_graph.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,35 +10,14 @@
 #include <limits>
 #include <numeric>
 #include <random>
-#include <thread>
 #include <vector>
 
 using pcl::isomatch::CostMatrix;
 using pcl::isomatch::solveLinearAssignment;
+using namespace assignment_test;
 
 namespace
 {
-double
-sumOfAssignment (const CostMatrix &cost, const std::vector<int> &row_to_column)
-{
-  double sum = 0.;
-  for (int i = 0; i < cost.rows (); ++i)
-    sum += cost (i, row_to_column[static_cast<std::size_t> (i)]);
-  return sum;
-}
-
-bool
-isPermutation (std::vector<int> assignment, int n)
-{
-  if (static_cast<int> (assignment.size ()) != n)
-    return false;
-  std::sort (assignment.begin (), assignment.end ());
-  for (int i = 0; i < n; ++i)
-    if (assignment[static_cast<std::size_t> (i)] != i)
-      return false;
-  return true;
-}
-
 /** The minimum over all n! assignments, each summed in double in row order. */
 double
 bruteForceMinimum (const CostMatrix &cost)
@@ -56,141 +31,6 @@ bruteForceMinimum (const CostMatrix &cost)
   return best;
 }
 
-/** The optimal assignment by LEMON's network simplex: a min-cost flow of one unit from each
-  * row node to the column nodes. Cost is double for float costs, long long for integer ones. */
-template <typename Cost>
-std::vector<int>
-lemonAssignment (const CostMatrix &cost)
-{
-  const int n = static_cast<int> (cost.rows ());
-  lemon::SmartDigraph graph;
-  graph.reserveNode (2 * n);
-  graph.reserveArc (n * n);
-  std::vector<lemon::SmartDigraph::Node> rows, columns;
-  for (int i = 0; i < n; ++i)
-    rows.push_back (graph.addNode ());
-  for (int j = 0; j < n; ++j)
-    columns.push_back (graph.addNode ());
-  lemon::SmartDigraph::ArcMap<Cost> arc_cost (graph);
-  lemon::SmartDigraph::NodeMap<int> supply (graph);
-  for (int i = 0; i < n; ++i)
-  {
-    supply[rows[i]] = 1;
-    supply[columns[i]] = -1;
-    for (int j = 0; j < n; ++j)
-      arc_cost[graph.addArc (rows[i], columns[j])] = static_cast<Cost> (cost (i, j));
-  }
-  lemon::NetworkSimplex<lemon::SmartDigraph, int, Cost> simplex (graph);
-  simplex.costMap (arc_cost).supplyMap (supply);
-  EXPECT_EQ (simplex.run (), simplex.OPTIMAL);
-
-  std::vector<int> row_to_column (static_cast<std::size_t> (n), -1);
-  for (lemon::SmartDigraph::ArcIt arc (graph); arc != lemon::INVALID; ++arc)
-    if (simplex.flow (arc) > 0)
-      row_to_column[static_cast<std::size_t> (graph.id (graph.source (arc)))] =
-          graph.id (graph.target (arc)) - n;
-  return row_to_column;
-}
-
-CostMatrix
-randomCosts (int n, std::mt19937 &rng, const std::function<float (std::mt19937 &)> &draw)
-{
-  CostMatrix cost (n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      cost (i, j) = draw (rng);
-  return cost;
-}
-
-float
-uniformUnit (std::mt19937 &rng)
-{
-  return std::uniform_real_distribution<float> (0.f, 1.f) (rng);
-}
-
-/** Small integers: many ties and many optimal assignments. */
-float
-fewLevels (std::mt19937 &rng)
-{
-  return static_cast<float> (std::uniform_int_distribution<int> (0, 3) (rng));
-}
-
-float
-integerUpTo1000 (std::mt19937 &rng)
-{
-  return static_cast<float> (std::uniform_int_distribution<int> (0, 1000) (rng));
-}
-
-/** Mixed signs and magnitudes from 1e-3 to 1e6. */
-float
-wideRange (std::mt19937 &rng)
-{
-  const float magnitude = std::pow (10.f, std::uniform_real_distribution<float> (-3.f, 6.f) (rng));
-  return uniformUnit (rng) < 0.5f ? -magnitude : magnitude;
-}
-
-/** χ² costs of random normalised 16-bin histograms, the matrices the pipeline produces. */
-CostMatrix
-chiSquareCosts (int n, std::mt19937 &rng)
-{
-  pcl::isomatch::SignatureMatrix x (n, 16), y (n, 16);
-  for (int i = 0; i < n; ++i)
-  {
-    for (int k = 0; k < 16; ++k)
-    {
-      x (i, k) = uniformUnit (rng);
-      y (i, k) = uniformUnit (rng);
-    }
-    x.row (i) /= x.row (i).sum ();
-    y.row (i) /= y.row (i).sum ();
-  }
-  return pcl::isomatch::chiSquareCostMatrix (x, y);
-}
-
-/** A signature like the pipeline's (§4): N points on an ellipsoid with semi-axes 1, b, c, the
-  * histogram of each point's distances to the others (Euclidean here, normalised by the largest)
-  * in 16 bins, as counts / (N − 1). Such rows share values and their χ² matrices have the hubs
-  * and near-ties that make assignment hard. */
-pcl::isomatch::SignatureMatrix
-ellipsoidSignature (int n, float b, float c, std::mt19937 &rng)
-{
-  std::normal_distribution<float> normal;
-  std::vector<Eigen::Vector3f> points (static_cast<std::size_t> (n));
-  for (auto &point : points)
-  {
-    const Eigen::Vector3f direction =
-        Eigen::Vector3f (normal (rng), normal (rng), normal (rng)).normalized ();
-    point = direction.cwiseProduct (Eigen::Vector3f (1.f, b, c));
-  }
-  Eigen::MatrixXf distance (n, n);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      distance (i, j) =
-          (points[static_cast<std::size_t> (i)] - points[static_cast<std::size_t> (j)]).norm ();
-  distance /= distance.maxCoeff ();
-  pcl::isomatch::SignatureMatrix signature = pcl::isomatch::SignatureMatrix::Zero (n, 16);
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j)
-      if (j != i)
-        signature (i, std::min (15, static_cast<int> (distance (i, j) * 16.f))) += 1.f;
-  return signature / static_cast<float> (n - 1);
-}
-
-/** Solves, checks the outputs are a permutation and the reported total, returns the total. */
-double
-solveAndCheck (const CostMatrix &cost, std::vector<int> &assignment)
-{
-  double total = std::numeric_limits<double>::quiet_NaN ();
-  std::string error;
-  EXPECT_TRUE (solveLinearAssignment (cost, assignment, total, error)) << error;
-  const bool permutation = isPermutation (assignment, static_cast<int> (cost.rows ()));
-  EXPECT_TRUE (permutation);
-  if (permutation)
-  {
-    EXPECT_EQ (total, sumOfAssignment (cost, assignment));
-  }
-  return total;
-}
 } // namespace
 
 TEST (LinearAssignment, EqualsBruteForceOnSmallMatrices)
@@ -247,140 +87,6 @@ TEST (LinearAssignment, EqualsBruteForceOnStructuredMatrices)
         ASSERT_NEAR (total, best, 1e-12 * (1. + std::abs (best))) << "n = " << n;
       }
     }
-}
-
-TEST (LinearAssignment, EqualsNetworkSimplexOnLargeFloatCosts)
-{
-  std::mt19937 rng (256);
-  for (int m = 0; m < 20; ++m)
-  {
-    const CostMatrix cost = m % 2 == 0 ? randomCosts (256, rng, uniformUnit) : chiSquareCosts (256, rng);
-    std::vector<int> assignment;
-    const double total = solveAndCheck (cost, assignment);
-    const std::vector<int> oracle = lemonAssignment<double> (cost);
-    ASSERT_TRUE (isPermutation (oracle, 256));
-    const double best = sumOfAssignment (cost, oracle);
-    EXPECT_NEAR (total, best, 1e-9 * best) << "matrix " << m;
-  }
-}
-
-TEST (LinearAssignment, EqualsNetworkSimplexOnSignatureLikeChiSquareCosts)
-{
-  // Pairs of similar shapes (the hard case: many near-ties) and of different ones.
-  std::mt19937 rng (4);
-  const std::vector<std::pair<Eigen::Vector2f, Eigen::Vector2f>> shapes = {
-      {{1.f, 1.f}, {1.f, 1.f}}, {{0.5f, 0.3f}, {0.5f, 0.3f}}, {{0.8f, 0.2f}, {0.7f, 0.25f}},
-      {{1.f, 1.f}, {0.4f, 0.1f}}, {{0.6f, 0.6f}, {0.3f, 0.2f}}};
-  for (const auto &[first, second] : shapes)
-  {
-    const CostMatrix cost = pcl::isomatch::chiSquareCostMatrix (
-        ellipsoidSignature (256, first[0], first[1], rng),
-        ellipsoidSignature (256, second[0], second[1], rng));
-    std::vector<int> assignment;
-    const double total = solveAndCheck (cost, assignment);
-    const std::vector<int> oracle = lemonAssignment<double> (cost);
-    ASSERT_TRUE (isPermutation (oracle, 256));
-    const double best = sumOfAssignment (cost, oracle);
-    EXPECT_NEAR (total, best, 1e-9 * best) << first.transpose () << " vs " << second.transpose ();
-  }
-}
-
-TEST (LinearAssignment, EqualsNetworkSimplexWhenTheAuctionRunsOutOfBids)
-{
-  // Rows that are (nearly) all alike wage one long price war over the same columns; the bid
-  // budget cuts the auction off, and the exact phase starts from its last complete phase.
-  std::mt19937 rng (11);
-  for (const int n : {64, 256})
-  {
-    CostMatrix alike (n, n), near_constant (n, n);
-    std::vector<float> column_cost (static_cast<std::size_t> (n));
-    for (float &value : column_cost)
-      value = uniformUnit (rng);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-      {
-        alike (i, j) = column_cost[static_cast<std::size_t> (j)] + (i == j ? 1e-4f : 0.f);
-        near_constant (i, j) = 1.f + 1e-6f * static_cast<float> (rng () % 8);
-      }
-    for (const CostMatrix *cost : {&alike, &near_constant})
-    {
-      std::vector<int> assignment;
-      const double total = solveAndCheck (*cost, assignment);
-      const double best = sumOfAssignment (*cost, lemonAssignment<double> (*cost));
-      EXPECT_NEAR (total, best, 1e-12 * best) << "n = " << n;
-    }
-  }
-}
-
-TEST (LinearAssignment, EqualsNetworkSimplexOnIntegerCosts)
-{
-  // Integer-valued float costs are solved exactly: the totals must be equal, not just close.
-  std::mt19937 rng (1000);
-  for (const int n : {50, 129, 256})
-    for (const auto draw : {fewLevels, integerUpTo1000})
-    {
-      const CostMatrix cost = randomCosts (n, rng, draw);
-      std::vector<int> assignment;
-      const double total = solveAndCheck (cost, assignment);
-      const std::vector<int> oracle = lemonAssignment<long long> (cost);
-      ASSERT_TRUE (isPermutation (oracle, n));
-      EXPECT_EQ (total, sumOfAssignment (cost, oracle)) << "n = " << n;
-    }
-}
-
-TEST (LinearAssignment, EqualsNetworkSimplexOnAdversarialIntegerCosts)
-{
-  // c(i, j) = i·j and (i·j) mod n: structured matrices with long price wars and many ties.
-  for (const int n : {64, 200})
-  {
-    CostMatrix product (n, n), modular (n, n);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j)
-      {
-        product (i, j) = static_cast<float> (i * j);
-        modular (i, j) = static_cast<float> ((i * j) % n);
-      }
-    for (const CostMatrix *cost : {&product, &modular})
-    {
-      std::vector<int> assignment;
-      const double total = solveAndCheck (*cost, assignment);
-      EXPECT_EQ (total, sumOfAssignment (*cost, lemonAssignment<long long> (*cost))) << "n = " << n;
-    }
-  }
-}
-
-TEST (LinearAssignment, ReusesItsWorkspaceAcrossSizesAndThreads)
-{
-  std::mt19937 rng (99);
-  std::vector<CostMatrix> costs;
-  for (const int n : {256, 3, 100, 1, 256, 17})
-    costs.push_back (randomCosts (n, rng, integerUpTo1000));
-  std::vector<double> expected;
-  for (const CostMatrix &cost : costs)
-  {
-    std::vector<int> assignment;
-    expected.push_back (solveAndCheck (cost, assignment));
-    EXPECT_EQ (expected.back (), sumOfAssignment (cost, lemonAssignment<long long> (cost)));
-  }
-  // Two threads solving the same sequence concurrently reach the same totals.
-  std::vector<double> totals[2];
-  auto solve_all = [&costs] (std::vector<double> &out) {
-    for (int repeat = 0; repeat < 3; ++repeat)
-      for (const CostMatrix &cost : costs)
-      {
-        std::vector<int> assignment;
-        double total = 0.;
-        std::string error;
-        out.push_back (solveLinearAssignment (cost, assignment, total, error) ? total : -1.);
-      }
-  };
-  std::thread first (solve_all, std::ref (totals[0]));
-  std::thread second (solve_all, std::ref (totals[1]));
-  first.join ();
-  second.join ();
-  for (const auto &thread_totals : totals)
-    for (std::size_t k = 0; k < thread_totals.size (); ++k)
-      EXPECT_EQ (thread_totals[k], expected[k % expected.size ()]);
 }
 
 TEST (LinearAssignment, FindsANonFiniteCostAnywhere)

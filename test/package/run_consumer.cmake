@@ -1,4 +1,5 @@
-# Script run by CTest: install → configure consumer → build → run. Any failing step fails the test.
+# Script run by CTest: install → run an installed tool → configure consumer → build → run. Any
+# failing step fails the test.
 file(REMOVE_RECURSE ${SCRATCH})
 set(PREFIX ${SCRATCH}/prefix)
 
@@ -12,6 +13,15 @@ function(run_step what)
 endfunction()
 
 run_step("install" ${CMAKE_COMMAND} --install ${BUILD_TREE} --prefix ${PREFIX})
+# With no environment at all (no LD_LIBRARY_PATH), an installed tool finds the installed library
+# by its RPATH.
+if(INSTALLED_TOOLS)
+  run_step("run installed tool in a clean environment" env -i ${PREFIX}/bin/pcl_isomatch_sample
+    ${MESH} ${SCRATCH}/sampled.pcd -samples 200)
+  if(NOT EXISTS ${SCRATCH}/sampled.pcd)
+    message(FATAL_ERROR "the installed pcl_isomatch_sample wrote no cloud")
+  endif()
+endif()
 run_step("configure consumer" ${CMAKE_COMMAND} -S ${CONSUMER_SOURCE} -B ${SCRATCH}/consumer-build
   -G ${GENERATOR} -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${PREFIX})
 run_step("build consumer" ${CMAKE_COMMAND} --build ${SCRATCH}/consumer-build)

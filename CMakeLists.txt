@@ -24,8 +24,62 @@ include(GNUInstallDirs)
 include(cmake/pcl_isomatchDependencies.cmake)
 include(cmake/pcl_isomatchSanitizers.cmake)
 
-file(GLOB PCL_ISOMATCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(pcl_isomatch ${PCL_ISOMATCH_SOURCES})
+add_library(pcl_isomatch
+  src/assignment_kernels.cpp
+  src/atomic_file.cpp
+  src/batched_shortest_paths.cpp
+  src/chi_square_distance.cpp
+  src/chi_square_kernels.cpp
+  src/collection.cpp
+  src/collection_description.cpp
+  src/command_line.cpp
+  src/depth_image_descriptor.cpp
+  src/descriptor_cache.cpp
+  src/dissimilarity_matrix.cpp
+  src/esig_estimation.cpp
+  src/file_extension.cpp
+  src/gdm_histogram_signature.cpp
+  src/gdm_histograms.cpp
+  src/geodesic_fps.cpp
+  src/geodesic_graph.cpp
+  src/global_histograms.cpp
+  src/gromov_hausdorff.cpp
+  src/histogram_correspondence_estimation.cpp
+  src/huge_pages.cpp
+  src/io_support.cpp
+  src/laplace_beltrami_operator.cpp
+  src/laplace_beltrami_spectrum.cpp
+  src/laplacian_eigenpairs.cpp
+  src/linear_assignment.cpp
+  src/mesh_io.cpp
+  src/mesh_laplacian.cpp
+  src/pcd_reading.cpp
+  src/point_cloud_laplacian.cpp
+  src/point_fields.cpp
+  src/poisson_disk_thinning.cpp
+  src/retrieval.cpp
+  src/retrieval_method_support.cpp
+  src/retrieval_methods.cpp
+  src/retrieval_report.cpp
+  src/shortest_path_search.cpp
+  src/signature_matching.cpp
+  src/signature_matrix.cpp
+  src/signature_options.cpp
+  src/signature_pipeline.cpp
+  src/signature_source.cpp
+  src/spectral_descriptors.cpp
+  src/spectral_matching.cpp
+  src/spectral_point_signature_estimation.cpp
+  src/spectral_retrieval_methods.cpp
+  src/spectral_signature.cpp
+  src/surface_area.cpp
+  src/surface_loading.cpp
+  src/surfel_sampling.cpp
+  src/sweep_kernels.cpp
+  src/synthetic_meshing.cpp
+  src/synthetic_shapes.cpp
+  src/uniform_grid.cpp
+  src/value_range.cpp)
 add_library(pcl_isomatch::pcl_isomatch ALIAS pcl_isomatch)
 # Before 1.0 every minor version may change the ABI.
 set_target_properties(pcl_isomatch PROPERTIES

@@ -183,9 +183,12 @@ TEST (SpectralSignature, WaveKernelRowsHaveTheirEnergiesAndKeepTheSheetsApart)
   parameters.reference.reference_points = 32;
   parameters.row_kind = SpectralRowKind::WAVE_KERNEL;
   parameters.wave_kernel_energies = 12;
-  const SampledMesh rolled = sample (rolledSheet (2.0, 1.0, 2.1)), larger = sample (rolledSheet (2.0, 1.0, 2.1, 3.f));
   const std::vector<SampledMesh> sheets = threeSheets ();
-  const SpectralSignature a = signatureOf (rolled, parameters), b = signatureOf (larger, parameters);
+  std::vector<SpectralSignature> signatures;
+  for (const SampledMesh &sheet : sheets)
+    signatures.push_back (signatureOf (sheet, parameters));
+  const SpectralSignature &a = signatures[1];
+  const SpectralSignature b = signatureOf (sample (rolledSheet (2.0, 1.0, 2.1, 3.f)), parameters);
   ASSERT_EQ (a.rows.rows (), 32);
   ASSERT_EQ (a.rows.cols (), 12);
   for (Eigen::Index r = 0; r < a.rows.rows (); ++r)
@@ -198,12 +201,8 @@ TEST (SpectralSignature, WaveKernelRowsHaveTheirEnergiesAndKeepTheSheetsApart)
   std::string error;
   SpectralMatch scaled, flat, square;
   ASSERT_TRUE (matchSpectralSignatures (a, b, rows_alone, scaled, error)) << error;
-  ASSERT_TRUE (matchSpectralSignatures (signatureOf (sheets[0], parameters), signatureOf (sheets[1], parameters),
-                                        rows_alone, flat, error))
-      << error;
-  ASSERT_TRUE (matchSpectralSignatures (signatureOf (sheets[1], parameters), signatureOf (sheets[2], parameters),
-                                        rows_alone, square, error))
-      << error;
+  ASSERT_TRUE (matchSpectralSignatures (signatures[0], a, rows_alone, flat, error)) << error;
+  ASSERT_TRUE (matchSpectralSignatures (a, signatures[2], rows_alone, square, error)) << error;
   EXPECT_LT (scaled.dissimilarity, 1e-3 * square.dissimilarity);
   EXPECT_LT (flat.dissimilarity, square.dissimilarity);
 }

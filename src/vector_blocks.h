@@ -42,20 +42,46 @@ enum class InstructionSet
   kAvx512 = 64
 };
 
-/** The instruction sets this processor runs, the baseline first. */
+/** The instruction sets the kernels are compiled for on this architecture, the baseline first. */
 inline std::vector<InstructionSet>
-supportedInstructionSets ()
+compiledInstructionSets ()
 {
-  std::vector<InstructionSet> sets{InstructionSet::kBaseline};
+#ifdef PCL_ISOMATCH_X86_DISPATCH
+  return {InstructionSet::kBaseline, InstructionSet::kAvx2, InstructionSet::kAvx512};
+#else
+  return {InstructionSet::kBaseline};
+#endif
+}
+
+/** Whether this processor runs the kernels compiled for \a set. */
+inline bool
+processorRuns (InstructionSet set)
+{
 #ifdef PCL_ISOMATCH_X86_DISPATCH
   // Normally done by a constructor in libgcc, which may not have run yet if this is first called
   // from another static initialiser.
   __builtin_cpu_init ();
-  if (__builtin_cpu_supports ("avx2"))
-    sets.push_back (InstructionSet::kAvx2);
-  if (__builtin_cpu_supports ("avx512f"))
-    sets.push_back (InstructionSet::kAvx512);
+  switch (set)
+  {
+  case InstructionSet::kAvx2:
+    return __builtin_cpu_supports ("avx2");
+  case InstructionSet::kAvx512:
+    return __builtin_cpu_supports ("avx512f");
+  case InstructionSet::kBaseline:
+    break;
+  }
 #endif
+  return set == InstructionSet::kBaseline;
+}
+
+/** The instruction sets this processor runs, the baseline first. */
+inline std::vector<InstructionSet>
+supportedInstructionSets ()
+{
+  std::vector<InstructionSet> sets;
+  for (const InstructionSet set : compiledInstructionSets ())
+    if (processorRuns (set))
+      sets.push_back (set);
   return sets;
 }
 

@@ -1,5 +1,7 @@
 #include <pcl_isomatch/chi_square_distance.h>
 
+#include "instruction_set_test.h"
+
 #include "../src/chi_square_kernels.h"
 
 #include <gtest/gtest.h>
@@ -186,38 +188,42 @@ TEST (ChiSquareCostMatrix, GroupsHoldTheRowsOfEqualValueInABin)
     }
 }
 
-TEST (ChiSquareCostMatrix, KernelEqualsScalarFunctionOnEveryInstructionSet)
+class ChiSquareCostMatrixKernel : public EveryInstructionSet
+{
+};
+PCL_ISOMATCH_ON_EVERY_INSTRUCTION_SET (ChiSquareCostMatrixKernel);
+
+TEST_P (ChiSquareCostMatrixKernel, EqualsScalarFunction)
 {
   // Count histograms share values (one term per group), continuous ones do not; sizes on and
   // off every block width. Equal bits on every instruction set make the matching independent of
   // the processor.
   using namespace pcl::isomatch::detail;
   std::mt19937 rng (13);
-  for (const InstructionSet set : supportedInstructionSets ())
-    for (const int bins : {1, 5, 16})
-      for (const auto &size : {std::pair<int, int> (1, 1), std::pair<int, int> (9, 70),
-                               std::pair<int, int> (64, 64), std::pair<int, int> (100, 37)})
-        for (const bool counts : {true, false})
-        {
-          const SignatureMatrix x = counts ? countHistograms (size.first, bins, rng)
-                                           : randomHistograms (size.first, bins, rng);
-          const SignatureMatrix y = counts ? countHistograms (size.second, bins, rng)
-                                           : randomHistograms (size.second, bins, rng);
-          BinGroups groups;
-          groupByBinValue (x.data (), size.first, bins, groups);
-          std::vector<float> y_by_bin (static_cast<std::size_t> (bins * size.second));
+  const InstructionSet set = GetParam ();
+  for (const int bins : {1, 5, 16})
+    for (const auto &size : {std::pair<int, int> (1, 1), std::pair<int, int> (9, 70),
+                             std::pair<int, int> (64, 64), std::pair<int, int> (100, 37)})
+      for (const bool counts : {true, false})
+      {
+        const SignatureMatrix x = counts ? countHistograms (size.first, bins, rng)
+                                         : randomHistograms (size.first, bins, rng);
+        const SignatureMatrix y = counts ? countHistograms (size.second, bins, rng)
+                                         : randomHistograms (size.second, bins, rng);
+        BinGroups groups;
+        groupByBinValue (x.data (), size.first, bins, groups);
+        std::vector<float> y_by_bin (static_cast<std::size_t> (bins * size.second));
+        for (int j = 0; j < size.second; ++j)
+          for (int k = 0; k < bins; ++k)
+            y_by_bin[static_cast<std::size_t> (k * size.second + j)] = y (j, k);
+        CostMatrix cost (size.first, size.second);
+        std::vector<float> terms;
+        chiSquareKernels (set).cost_matrix (groups, y_by_bin.data (), size.second, cost.data (), terms);
+        for (int i = 0; i < size.first; ++i)
           for (int j = 0; j < size.second; ++j)
-            for (int k = 0; k < bins; ++k)
-              y_by_bin[static_cast<std::size_t> (k * size.second + j)] = y (j, k);
-          CostMatrix cost (size.first, size.second);
-          std::vector<float> terms;
-          chiSquareKernels (set).cost_matrix (groups, y_by_bin.data (), size.second, cost.data (), terms);
-          for (int i = 0; i < size.first; ++i)
-            for (int j = 0; j < size.second; ++j)
-              ASSERT_EQ (cost (i, j), chiSquareDistance (x.row (i).data (), y.row (j).data (), bins))
-                  << "instruction set " << static_cast<int> (set) << ", bins " << bins
-                  << ", entry (" << i << ", " << j << ")";
-        }
+            ASSERT_EQ (cost (i, j), chiSquareDistance (x.row (i).data (), y.row (j).data (), bins))
+                << "bins " << bins << ", entry (" << i << ", " << j << ")";
+      }
 }
 
 TEST (ChiSquareCostMatrix, EmptySignatureGivesEmptyMatrix)

@@ -1,4 +1,5 @@
 #include "assignment_test_costs.h"
+#include "instruction_set_test.h"
 
 #include "../src/assignment_kernels.h"
 
@@ -111,97 +112,99 @@ TEST (LinearAssignment, FindsANonFiniteCostAnywhere)
     }
 }
 
-TEST (LinearAssignment, KernelsEqualScalarLoopsOnEveryInstructionSet)
+class LinearAssignmentKernels : public EveryInstructionSet
+{
+};
+PCL_ISOMATCH_ON_EVERY_INSTRUCTION_SET (LinearAssignmentKernels);
+
+TEST_P (LinearAssignmentKernels, EqualScalarLoops)
 {
   // The solver's vectorised inner loops against plain loops, on rows of every length up to a
   // few blocks (block tails) and with few distinct values (ties, where the lowest column must
   // win). Equal results on every instruction set make the solver's result independent of it.
   using namespace pcl::isomatch::detail;
   const double inf = std::numeric_limits<double>::infinity ();
-  for (const InstructionSet set : supportedInstructionSets ())
+  const InstructionSet set = GetParam ();
+  const AssignmentKernels &kernels = assignmentKernels (set);
+  std::mt19937 rng (static_cast<unsigned> (set));
+  for (int m = 0; m < 3000; ++m)
   {
-    const AssignmentKernels &kernels = assignmentKernels (set);
-    std::mt19937 rng (static_cast<unsigned> (set));
-    for (int m = 0; m < 3000; ++m)
+    const int n = 1 + m % 70;
+    std::vector<float> row (n), other_row (n), price (n);
+    std::vector<double> potential (n), open (n);
+    std::vector<std::int64_t> predecessor (n), order (n);
+    for (int j = 0; j < n; ++j)
     {
-      const int n = 1 + m % 70;
-      std::vector<float> row (n), other_row (n), price (n);
-      std::vector<double> potential (n), open (n);
-      std::vector<std::int64_t> predecessor (n), order (n);
-      for (int j = 0; j < n; ++j)
-      {
-        row[j] = 0.25f * static_cast<float> (rng () % 8);
-        other_row[j] = 0.25f * static_cast<float> (rng () % 8);
-        price[j] = 0.125f * static_cast<float> (rng () % 4);
-        potential[j] = rng () % 5 == 0 ? -inf : price[j]; // −inf marks a settled column
-        open[j] = rng () % 3 == 0 ? inf : 0.25 * static_cast<double> (rng () % 8);
-        predecessor[j] = static_cast<std::int64_t> (rng () % 100);
-        order[j] = rng () % 2 == 0 ? j - n : j; // as the solver ranks free and assigned columns
-      }
-
-      const auto cheapestTwoOf = [&price, n] (const std::vector<float> &values) {
-        CheapestTwo best{std::numeric_limits<float>::infinity (),
-                         std::numeric_limits<float>::infinity (), -1};
-        for (int j = 0; j < n; ++j)
-        {
-          const float h = values[j] - price[j];
-          if (h < best.first)
-            best = {h, best.first, j};
-          else if (h < best.second)
-            best.second = h;
-        }
-        return best;
-      };
-      double smallest = inf;
-      for (int j = 0; j < n; ++j)
-        smallest = std::min (smallest, row[j] - potential[j]);
-      const std::string where = "instruction set " + std::to_string (static_cast<int> (set)) +
-                                ", n = " + std::to_string (n);
-      const CheapestTwo expected = cheapestTwoOf (row), other_expected = cheapestTwoOf (other_row);
-      const CheapestTwo two = kernels.cheapest_two (row.data (), price.data (), n);
-      ASSERT_EQ (two.first, expected.first) << where;
-      ASSERT_EQ (two.second, expected.second) << where;
-      ASSERT_EQ (two.column, expected.column) << where;
-      CheapestTwo pair[2];
-      kernels.cheapest_two_of_pair (other_row.data (), row.data (), price.data (), n, pair);
-      for (const auto &[found, wanted] :
-           {std::pair (pair[0], other_expected), std::pair (pair[1], expected)})
-      {
-        ASSERT_EQ (found.first, wanted.first) << where;
-        ASSERT_EQ (found.second, wanted.second) << where;
-        ASSERT_EQ (found.column, wanted.column) << where;
-      }
-      ASSERT_EQ (kernels.smallest_reduced_cost (row.data (), potential.data (), n), smallest)
-          << where;
-
-      const double offset = 0.125 * static_cast<double> (rng () % 3);
-      std::vector<double> expected_open = open;
-      std::vector<std::int64_t> expected_predecessor = predecessor;
-      double nearest = inf;
-      std::int64_t nearest_order = std::numeric_limits<std::int64_t>::max ();
-      for (int j = 0; j < n; ++j)
-      {
-        const double candidate = row[j] - potential[j] - offset;
-        if (candidate < expected_open[j])
-        {
-          expected_open[j] = candidate;
-          expected_predecessor[j] = 42;
-        }
-        if (expected_open[j] < nearest || (expected_open[j] == nearest && order[j] < nearest_order))
-        {
-          nearest = expected_open[j];
-          nearest_order = order[j];
-        }
-      }
-      const Nearest found =
-          kernels.relax_and_find_nearest (row.data (), potential.data (), offset, 42, order.data (),
-                                          open.data (), predecessor.data (), n);
-      ASSERT_EQ (found.distance, nearest) << where;
-      if (nearest < inf)
-        ASSERT_EQ (found.order, nearest_order) << where;
-      ASSERT_EQ (open, expected_open) << where;
-      ASSERT_EQ (predecessor, expected_predecessor) << where;
+      row[j] = 0.25f * static_cast<float> (rng () % 8);
+      other_row[j] = 0.25f * static_cast<float> (rng () % 8);
+      price[j] = 0.125f * static_cast<float> (rng () % 4);
+      potential[j] = rng () % 5 == 0 ? -inf : price[j]; // −inf marks a settled column
+      open[j] = rng () % 3 == 0 ? inf : 0.25 * static_cast<double> (rng () % 8);
+      predecessor[j] = static_cast<std::int64_t> (rng () % 100);
+      order[j] = rng () % 2 == 0 ? j - n : j; // as the solver ranks free and assigned columns
     }
+
+    const auto cheapestTwoOf = [&price, n] (const std::vector<float> &values) {
+      CheapestTwo best{std::numeric_limits<float>::infinity (),
+                       std::numeric_limits<float>::infinity (), -1};
+      for (int j = 0; j < n; ++j)
+      {
+        const float h = values[j] - price[j];
+        if (h < best.first)
+          best = {h, best.first, j};
+        else if (h < best.second)
+          best.second = h;
+      }
+      return best;
+    };
+    double smallest = inf;
+    for (int j = 0; j < n; ++j)
+      smallest = std::min (smallest, row[j] - potential[j]);
+    const std::string where = "n = " + std::to_string (n);
+    const CheapestTwo expected = cheapestTwoOf (row), other_expected = cheapestTwoOf (other_row);
+    const CheapestTwo two = kernels.cheapest_two (row.data (), price.data (), n);
+    ASSERT_EQ (two.first, expected.first) << where;
+    ASSERT_EQ (two.second, expected.second) << where;
+    ASSERT_EQ (two.column, expected.column) << where;
+    CheapestTwo pair[2];
+    kernels.cheapest_two_of_pair (other_row.data (), row.data (), price.data (), n, pair);
+    for (const auto &[found, wanted] :
+         {std::pair (pair[0], other_expected), std::pair (pair[1], expected)})
+    {
+      ASSERT_EQ (found.first, wanted.first) << where;
+      ASSERT_EQ (found.second, wanted.second) << where;
+      ASSERT_EQ (found.column, wanted.column) << where;
+    }
+    ASSERT_EQ (kernels.smallest_reduced_cost (row.data (), potential.data (), n), smallest)
+        << where;
+
+    const double offset = 0.125 * static_cast<double> (rng () % 3);
+    std::vector<double> expected_open = open;
+    std::vector<std::int64_t> expected_predecessor = predecessor;
+    double nearest = inf;
+    std::int64_t nearest_order = std::numeric_limits<std::int64_t>::max ();
+    for (int j = 0; j < n; ++j)
+    {
+      const double candidate = row[j] - potential[j] - offset;
+      if (candidate < expected_open[j])
+      {
+        expected_open[j] = candidate;
+        expected_predecessor[j] = 42;
+      }
+      if (expected_open[j] < nearest || (expected_open[j] == nearest && order[j] < nearest_order))
+      {
+        nearest = expected_open[j];
+        nearest_order = order[j];
+      }
+    }
+    const Nearest found =
+        kernels.relax_and_find_nearest (row.data (), potential.data (), offset, 42, order.data (),
+                                        open.data (), predecessor.data (), n);
+    ASSERT_EQ (found.distance, nearest) << where;
+    if (nearest < inf)
+      ASSERT_EQ (found.order, nearest_order) << where;
+    ASSERT_EQ (open, expected_open) << where;
+    ASSERT_EQ (predecessor, expected_predecessor) << where;
   }
 }
 

@@ -1,4 +1,5 @@
 #include "boost_dijkstra_oracle.h"
+#include "instruction_set_test.h"
 #include "sampled_surfaces.h"
 
 #include "../src/sweep_kernels.h"
@@ -213,11 +214,17 @@ TEST (ShortestPathSearch, EmptyGraph)
   EXPECT_FALSE (search.distancesFrom (0, distances));
 }
 
-TEST (BatchedShortestPaths, EveryLaneMatchesBoostOnEveryInstructionSet)
+class BatchedShortestPathSweep : public EveryInstructionSet
+{
+};
+PCL_ISOMATCH_ON_EVERY_INSTRUCTION_SET (BatchedShortestPathSweep);
+
+TEST_P (BatchedShortestPathSweep, EveryLaneMatchesBoost)
 {
   // Random graphs: parallel edges, zero lengths, rounding sums and, for the sparse one, vertices
   // no source reaches. Full and partial batches, with a repeated source.
   using namespace pcl::isomatch::detail;
+  const InstructionSet set = GetParam ();
   for (const auto [vertices, edges] : {std::pair<std::size_t, std::size_t>{50, 40}, {300, 1500}, {2000, 30000}})
   {
     const GeodesicGraph graph = randomGraph (vertices, edges, static_cast<unsigned> (vertices) + 1);
@@ -229,23 +236,20 @@ TEST (BatchedShortestPaths, EveryLaneMatchesBoostOnEveryInstructionSet)
         sources.push_back (static_cast<Index> ((lane * 7919 + count) % vertices));
       if (count == 5)
         sources[3] = sources[1];
-      for (const InstructionSet set : supportedInstructionSets ())
+      std::vector<float> labels;
+      std::vector<std::uint8_t> stale;
+      EXPECT_GE (sweepShortestPaths (graph, sources, labels, stale, set), 1u);
+      ASSERT_EQ (labels.size (), vertices * kSweepLanes);
+      for (int lane = 0; lane < kSweepLanes; ++lane)
       {
-        std::vector<float> labels;
-        std::vector<std::uint8_t> stale;
-        EXPECT_GE (sweepShortestPaths (graph, sources, labels, stale, set), 1u);
-        ASSERT_EQ (labels.size (), vertices * kSweepLanes);
-        for (int lane = 0; lane < kSweepLanes; ++lane)
-        {
-          std::vector<float> distances (vertices);
-          for (std::size_t v = 0; v < vertices; ++v)
-            distances[v] = labels[v * kSweepLanes + lane];
-          const std::vector<float> expected = static_cast<std::size_t> (lane) < count
-                                                  ? oracle.distancesFrom (sources[lane])
-                                                  : std::vector<float> (vertices, kInf);
-          EXPECT_TRUE (sameBits (distances, expected)) << vertices << " vertices, " << count << " sources, lane "
-                                                       << lane << ", instruction set " << static_cast<int> (set);
-        }
+        std::vector<float> distances (vertices);
+        for (std::size_t v = 0; v < vertices; ++v)
+          distances[v] = labels[v * kSweepLanes + lane];
+        const std::vector<float> expected = static_cast<std::size_t> (lane) < count
+                                                ? oracle.distancesFrom (sources[lane])
+                                                : std::vector<float> (vertices, kInf);
+        EXPECT_TRUE (sameBits (distances, expected)) << vertices << " vertices, " << count << " sources, lane "
+                                                     << lane;
       }
     }
   }

@@ -7,6 +7,7 @@
 // setting assembles its signatures from them (assembleSpectralSignature), so the study measures
 // the signature's settings, not rounding between runs.
 #include <pcl_isomatch/atomic_file.h>
+#include <pcl_isomatch/linear_assignment.h>
 #include <pcl_isomatch/retrieval.h>
 #include <pcl_isomatch/spectral_descriptors.h>
 #include <pcl_isomatch/spectral_matching.h>
@@ -47,10 +48,20 @@ struct Shape
   std::map<int, std::vector<pcl::index_t>> references;  // by N
 };
 
+// How two rows are compared before the exact assignment: the library's χ² of rows summing to 1,
+// or squared Euclidean distances of the rows as they are or scaled to unit length.
+enum class RowCost
+{
+  kChiSquare,
+  kSquaredEuclidean,
+  kSquaredEuclideanUnitLength
+};
+
 struct Setting
 {
   std::string family, value;
   SpectralSignatureParameters parameters;
+  RowCost cost = RowCost::kChiSquare;
 };
 
 bool
@@ -95,9 +106,56 @@ settings ()
              p.wave_kernel_energies = energies;
              p.eigenpairs = pairs;
            });
+  const std::string costs = "row cost (heat kernel rows, exact assignment)";
+  add (costs, "χ² of rows summing to 1", [] (auto &) {});
+  add (costs, "squared Euclidean of rows summing to 1", [] (auto &) {});
+  all.back ().cost = RowCost::kSquaredEuclidean;
+  add (costs, "squared Euclidean of rows of unit length", [] (auto &) {});
+  all.back ().cost = RowCost::kSquaredEuclideanUnitLength;
   for (const int k : {10, 20, 30, 50})
     add ("K (ShapeDNA eigenvalues)", std::to_string (k), [k] (auto &p) { p.spectrum_eigenvalues = k; });
   return all;
+}
+
+// δh of every pair under a squared Euclidean row cost: the sum of the optimal assignment's costs.
+bool
+squaredEuclideanDissimilarity (const std::vector<SpectralSignature> &signatures, bool unit_length,
+                               Eigen::MatrixXd &dissimilarity, std::string &error)
+{
+  std::vector<Eigen::MatrixXf> rows;
+  for (const SpectralSignature &signature : signatures)
+  {
+    Eigen::MatrixXf r = signature.rows;
+    if (unit_length)
+      r = r.array ().colwise () / r.rowwise ().norm ().array ();
+    rows.push_back (r);
+  }
+  const auto n = static_cast<std::ptrdiff_t> (signatures.size ());
+  dissimilarity = Eigen::MatrixXd::Zero (n, n);
+  bool failed = false;
+#pragma omp parallel for schedule (dynamic, 1)
+  for (std::ptrdiff_t i = 0; i < n; ++i)
+    for (std::ptrdiff_t j = i + 1; j < n; ++j)
+    {
+      const Eigen::MatrixXf &a = rows[static_cast<std::size_t> (i)], &b = rows[static_cast<std::size_t> (j)];
+      CostMatrix cost (a.rows (), b.rows ());
+      for (Eigen::Index r = 0; r < a.rows (); ++r)
+        for (Eigen::Index c = 0; c < b.rows (); ++c)
+          cost (r, c) = (a.row (r) - b.row (c)).squaredNorm ();
+      std::vector<int> assignment;
+      double total = 0.0;
+      std::string pair_error;
+      if (!solveLinearAssignment (cost, assignment, total, pair_error))
+      {
+#pragma omp critical (study_error)
+        {
+          failed = true;
+          error = pair_error;
+        }
+      }
+      dissimilarity (i, j) = dissimilarity (j, i) = total;
+    }
+  return !failed;
 }
 
 Eigen::MatrixXd
@@ -245,7 +303,12 @@ main (int argc, char **argv)
     Eigen::MatrixXd rows, spectra = Eigen::MatrixXd::Zero (shapes.size (), shapes.size ());
     SpectralMatchingWeights rows_alone;
     rows_alone.spectrum = 0.0;
-    if (!computeSpectralDissimilarityMatrix (signatures, rows_alone, 0, rows, error))
+    const bool computed =
+        setting.cost == RowCost::kChiSquare
+            ? computeSpectralDissimilarityMatrix (signatures, rows_alone, 0, rows, error)
+            : squaredEuclideanDissimilarity (signatures, setting.cost == RowCost::kSquaredEuclideanUnitLength, rows,
+                                             error);
+    if (!computed)
     {
       std::fprintf (stderr, "%s\n", error.c_str ());
       return 1;
@@ -260,7 +323,8 @@ main (int argc, char **argv)
          << "| value | rows alone (ws = 0), FT even / odd | ShapeDNA alone, FT even / odd | ws chosen on even (ties) | "
             "FT even / odd at it | all NN / FT / ST at it |\n|---|---|---|---|---|---|\n";
     }
-    const bool is_default = describeSpectralSignatureParameters (setting.parameters) == default_description;
+    const bool is_default = describeSpectralSignatureParameters (setting.parameters) == default_description &&
+                            setting.cost == RowCost::kChiSquare;
     std::vector<Scores> by_weight;
     for (const double weight : kSpectrumWeights)
       by_weight.push_back (score (rows + weight * spectra, shapes));

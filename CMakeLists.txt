@@ -20,6 +20,11 @@ option(PCL_ISOMATCH_BUILD_APPS "Build the pcl_isomatch_* command-line tools" ON)
 option(PCL_ISOMATCH_BUILD_TESTS "Build the GoogleTest suite" ${PCL_ISOMATCH_IS_TOP_LEVEL})
 option(PCL_ISOMATCH_BUILD_BENCHMARKS "Build the Google Benchmark binary pcl_isomatch_bench" ${PCL_ISOMATCH_IS_TOP_LEVEL})
 
+# Warnings on for this project's own targets (not for a project that adds it as a subdirectory).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra)
+endif()
+
 include(GNUInstallDirs)
 include(cmake/pcl_isomatchDependencies.cmake)
 include(cmake/pcl_isomatchSanitizers.cmake)

@@ -26,7 +26,7 @@ buildMeshLaplacian (const pcl::PolygonMesh &mesh, LaplaceBeltramiOperator &lapla
       return false;
     }
     for (const auto corner : polygon.vertices)
-      if (corner >= vertices.size ())
+      if (corner < 0 || static_cast<std::size_t> (corner) >= vertices.size ())
       {
         error = "a polygon names vertex " + std::to_string (corner) + " of " + std::to_string (vertices.size ());
         return false;

@@ -23,6 +23,10 @@ endforeach()
 if(lemon_FOUND)
   target_include_directories(test_linear_assignment_lemon SYSTEM PRIVATE ${LEMON_INCLUDE_DIRS})
   target_link_libraries(test_linear_assignment_lemon PRIVATE ${LEMON_LIBRARIES})
+  # GCC sees an uninitialised copy inside LEMON's SmartDigraph when inlining it: not our code.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(test_linear_assignment_lemon PRIVATE -Wno-maybe-uninitialized)
+  endif()
 else()
   message(WARNING "LEMON not found (Debian: liblemon-dev): the assignment solver's network simplex "
                   "oracle tests are skipped")

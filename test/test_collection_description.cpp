@@ -60,7 +60,8 @@ TEST (DescribeCollection, MethodsBuiltOnOneSignatureComputeItOnce)
 {
   pcl::isomatch::SignatureOptions options;
   options.signature.reference_points = 32;
-  const pcl::isomatch::ShapeSurface alone{sampled_surfaces::sampleSphere (3000, 5), 4 * M_PI};
+  const pcl::isomatch::ShapeSurface alone{sampled_surfaces::sampleSphere (3000, 5), 4 * M_PI, nullptr, nullptr,
+                                          nullptr};
   for (const auto &[first_name, second_name] : {std::pair ("fps", "fps_area"), std::pair ("g2fps", "hamza03")})
   {
     const auto first = method (first_name, options), second = method (second_name, options);
@@ -75,7 +76,9 @@ TEST (DescribeCollection, MethodsBuiltOnOneSignatureComputeItOnce)
     ASSERT_TRUE (second->describe (alone, own, error)) << second_name << ": " << error;
     EXPECT_TRUE (sameBits (from_record, own)) << second_name;
     if (second_name == std::string ("fps_area"))
+    {
       EXPECT_TRUE (sameBits (own.topRows (own.rows () - 1), first_descriptor));  // the signature, then the area
+    }
 
     for (auto &recorded : *shared.computed)
     {

@@ -248,7 +248,8 @@ TEST (DepthImageDescriptor, DepthMethodIsRegisteredAndSavesPictures)
   ASSERT_NE (method, nullptr) << error;
   EXPECT_EQ (method->getTitle (), "Depth-images");
   pcl::isomatch::SignatureMatrix descriptor;
-  ASSERT_TRUE (method->describe ({sampled_surfaces::sampleSphere (5000, 2)}, descriptor, error)) << error;
+  const pcl::isomatch::ShapeSurface sphere{sampled_surfaces::sampleSphere (5000, 2), 0.0, nullptr, nullptr, nullptr};
+  ASSERT_TRUE (method->describe (sphere, descriptor, error)) << error;
   EXPECT_EQ (descriptor.rows (), 6);
 
   pcl::isomatch::DepthImages images;

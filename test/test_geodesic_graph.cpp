@@ -111,7 +111,7 @@ TEST (GeodesicGraph, DijkstraMatchesBellmanFordOnARandomGraph)
     {
       changed = false;
       for (std::size_t e = 0; e < edges.size (); ++e)
-        for (const auto [u, v] : {edges[e], GeodesicGraph::Edge (edges[e].second, edges[e].first)})
+        for (const auto &[u, v] : {edges[e], GeodesicGraph::Edge (edges[e].second, edges[e].first)})
           if (expected[u] + weights[e] < expected[v])
           {
             expected[v] = expected[u] + weights[e];

@@ -147,7 +147,9 @@ TEST (GromovHausdorff, BoundsBracketTheBruteForceDistance)
       EXPECT_TRUE (pcl::isomatch::isCorrespondence (r, nx, ny));
       EXPECT_NEAR (0.5 * bruteDistortion (x, y, r), upper, 1e-7);
       if (nx == ny)
+      {
         EXPECT_LE (exact, brutePermutationDistance (x, y) + 1e-7);
+      }
       exact_upper_bounds += std::fabs (upper - exact) < 1e-7;
     }
   // Not a guarantee, a measure of the heuristic on tiny spaces: most bounds are exact.
@@ -187,7 +189,9 @@ TEST (GromovHausdorff, PermutedCopiesAreAtDistanceZero)
     for (const auto &[a, b] : r)
       EXPECT_EQ (b, pi[a]);
     if (n <= 7)
+    {
       EXPECT_EQ (brutePermutationDistance (x, y), 0.0);
+    }
   }
 }
 
@@ -248,7 +252,8 @@ TEST (GromovHausdorff, Memoli05DescribesAShapeByItsDiameterNormalisedGDM)
   const auto method = pcl::isomatch::makeRetrievalMethod ("memoli05", {}, error);
   ASSERT_NE (method, nullptr) << error;
   pcl::isomatch::SignatureMatrix descriptor;
-  ASSERT_TRUE (method->describe ({sampled_surfaces::sampleSphere (4000, 3)}, descriptor, error)) << error;
+  const pcl::isomatch::ShapeSurface sphere{sampled_surfaces::sampleSphere (4000, 3), 0.0, nullptr, nullptr, nullptr};
+  ASSERT_TRUE (method->describe (sphere, descriptor, error)) << error;
   ASSERT_EQ (descriptor.rows (), descriptor.cols ());
   EXPECT_GE (descriptor.rows (), 2);
   EXPECT_FLOAT_EQ (descriptor.maxCoeff (), 1.f);

@@ -202,7 +202,9 @@ TEST_P (LinearAssignmentKernels, EqualScalarLoops)
                                         open.data (), predecessor.data (), n);
     ASSERT_EQ (found.distance, nearest) << where;
     if (nearest < inf)
+    {
       ASSERT_EQ (found.order, nearest_order) << where;
+    }
     ASSERT_EQ (open, expected_open) << where;
     ASSERT_EQ (predecessor, expected_predecessor) << where;
   }

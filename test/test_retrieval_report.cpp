@@ -136,11 +136,13 @@ TEST (RetrievalMethods, AreaMethodsAddTheLogSizeRatio)
   ASSERT_TRUE (fps && fps_area && area) << error;
   EXPECT_NE (fps->describeParameters (), fps_area->describeParameters ());
 
+  const pcl::isomatch::ShapeSurface once{sphere, 0.0, nullptr, nullptr, nullptr},
+      doubled{twice, 0.0, nullptr, nullptr, nullptr};
   std::vector<pcl::isomatch::SignatureMatrix> plain (2), with_area (2), areas (2);
-  ASSERT_TRUE (fps->describe ({sphere}, plain[0], error) && fps->describe ({twice}, plain[1], error)) << error;
-  ASSERT_TRUE (fps_area->describe ({sphere}, with_area[0], error) && fps_area->describe ({twice}, with_area[1], error))
+  ASSERT_TRUE (fps->describe (once, plain[0], error) && fps->describe (doubled, plain[1], error)) << error;
+  ASSERT_TRUE (fps_area->describe (once, with_area[0], error) && fps_area->describe (doubled, with_area[1], error))
       << error;
-  ASSERT_TRUE (area->describe ({sphere}, areas[0], error) && area->describe ({twice}, areas[1], error)) << error;
+  ASSERT_TRUE (area->describe (once, areas[0], error) && area->describe (doubled, areas[1], error)) << error;
   ASSERT_EQ (with_area[0].rows (), 17);
   EXPECT_TRUE (with_area[0].topRows (16) == plain[0]);
   EXPECT_FLOAT_EQ (with_area[1] (16, 0), 4.f * with_area[0] (16, 0));
@@ -170,9 +172,11 @@ TEST (RetrievalMethods, AreaMethodsTakeAMeshsOwnArea)
   const auto area = pcl::isomatch::makeRetrievalMethod ("area", options, error);
   ASSERT_TRUE (fps_area && area) << error;
   pcl::isomatch::SignatureMatrix estimated, from_mesh, with_area;
-  ASSERT_TRUE (area->describe ({sphere}, estimated, error)) << error;
-  ASSERT_TRUE (area->describe ({sphere, 10.0}, from_mesh, error)) << error;
-  ASSERT_TRUE (fps_area->describe ({sphere, 10.0}, with_area, error)) << error;
+  const pcl::isomatch::ShapeSurface cloud{sphere, 0.0, nullptr, nullptr, nullptr},
+      mesh_of_area_10{sphere, 10.0, nullptr, nullptr, nullptr};
+  ASSERT_TRUE (area->describe (cloud, estimated, error)) << error;
+  ASSERT_TRUE (area->describe (mesh_of_area_10, from_mesh, error)) << error;
+  ASSERT_TRUE (fps_area->describe (mesh_of_area_10, with_area, error)) << error;
   EXPECT_NEAR (estimated (0, 0), 4.0 * M_PI, 0.1 * 4.0 * M_PI);
   EXPECT_EQ (from_mesh (0, 0), 10.f);
   EXPECT_EQ (with_area (with_area.rows () - 1, 0), 10.f);

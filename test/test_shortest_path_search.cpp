@@ -69,7 +69,7 @@ sphereESIG (int points)
 
 TEST (ShortestPathSearch, MatchesBoostOnRandomGraphs)
 {
-  for (const auto [vertices, edges] : {std::pair<std::size_t, std::size_t>{50, 40}, {300, 1500}, {2000, 30000}})
+  for (const auto &[vertices, edges] : {std::pair<std::size_t, std::size_t>{50, 40}, {300, 1500}, {2000, 30000}})
   {
     const GeodesicGraph graph = randomGraph (vertices, edges, static_cast<unsigned> (vertices));
     const BoostDijkstraOracle oracle (graph);
@@ -152,7 +152,7 @@ TEST (ShortestPathSearch, DistancesToTargetsMatchFullRuns)
   {
     const Index source = generator () % 3000;
     std::vector<Index> targets;
-    for (std::size_t t = 0; t < 1 + trial * 3; ++t)
+    for (int t = 0; t < 1 + trial * 3; ++t)
       targets.push_back (generator () % 3000);
     targets.push_back (targets.front ());  // a repeat
     targets.push_back (source);
@@ -225,7 +225,7 @@ TEST_P (BatchedShortestPathSweep, EveryLaneMatchesBoost)
   // no source reaches. Full and partial batches, with a repeated source.
   using namespace pcl::isomatch::detail;
   const InstructionSet set = GetParam ();
-  for (const auto [vertices, edges] : {std::pair<std::size_t, std::size_t>{50, 40}, {300, 1500}, {2000, 30000}})
+  for (const auto &[vertices, edges] : {std::pair<std::size_t, std::size_t>{50, 40}, {300, 1500}, {2000, 30000}})
   {
     const GeodesicGraph graph = randomGraph (vertices, edges, static_cast<unsigned> (vertices) + 1);
     const BoostDijkstraOracle oracle (graph);

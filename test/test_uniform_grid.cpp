@@ -71,15 +71,21 @@ TEST (UniformGrid, TouchingCellsHoldEveryPointCloserThanTheCellSize)
     const std::set<Index> near = pointsOfCells (grid, grid.touchingBegin (cell), grid.touchingEnd (cell));
     for (Index j = 0; j < points.size (); ++j)
       if ((points[i] - points[j]).norm () < cell_size)
+      {
         ASSERT_TRUE (near.count (j)) << i << " and " << j;
+      }
     // And the covered radius says how far that reaches from the point itself: at least the
     // cell size, except in clamped cells (the far cluster), where it is conservatively less.
     const double covered = grid.coveredRadius (points[i]);
     if (points[i].x () < 2.f)
+    {
       EXPECT_GE (covered, cell_size * (1 - 1e-5));
+    }
     for (Index j = 0; j < points.size (); ++j)
       if ((points[i] - points[j]).norm () <= covered)
+      {
         ASSERT_TRUE (near.count (j)) << i << " and " << j << " within " << covered;
+      }
   }
 }
 
@@ -97,7 +103,9 @@ TEST (UniformGrid, CellsNearHoldEveryPointWithinTheRadius)
       EXPECT_EQ (std::set<Index> (cells.begin (), cells.end ()).size (), cells.size ());  // each once
       for (Index j = 0; j < points.size (); ++j)
         if ((points[i] - points[j]).norm () <= radius)
+        {
           ASSERT_TRUE (near.count (j)) << "radius " << radius << ", " << i << " and " << j;
+        }
     }
 }
 

@@ -96,7 +96,7 @@ main (int argc, char **argv)
   // Shapes are independent: one per thread, each signature itself single-threaded. The results
   // do not depend on the thread count, only the wall time does.
   const bool spectral = options.method != pcl::isomatch::SignatureMethod::GDM;
-  std::vector<pcl::isomatch::SignatureMatrix> signatures (shapes.size ());
+  std::vector<pcl::isomatch::RowMajorMatrixXf> signatures (shapes.size ());
   std::vector<pcl::isomatch::SpectralSignature> spectral_signatures (shapes.size ());
   std::vector<std::string> names, labels;
   for (const auto &shape : shapes)

@@ -68,7 +68,7 @@ main (int argc, char **argv)
   print_info ("Loaded "); print_value ("%zu", surface.size ()); print_info (" surfels in ");
   print_value ("%.0f", timer.toc ()); print_info (" ms\n");
   timer.tic ();
-  pcl::isomatch::SignatureMatrix descriptor;
+  pcl::isomatch::RowMajorMatrixXf descriptor;
   pcl::isomatch::DepthImages images;
   if (!pcl::isomatch::computeDepthImageDescriptor (surface, {}, descriptor, error, &images) ||
       !pcl::isomatch::saveDepthImages (files[1], images, error))

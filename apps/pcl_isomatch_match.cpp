@@ -30,7 +30,7 @@ printHelp (const char *program)
 
 void
 printSource (const std::string &path, const pcl::isomatch::SignatureSourceReport &report,
-             const pcl::isomatch::SignatureMatrix &signature)
+             const pcl::isomatch::RowMajorMatrixXf &signature)
 {
   print_info ("%s: ", path.c_str ());
   if (report.from_signature_file)
@@ -73,7 +73,7 @@ matchFiles (const std::vector<std::string> &files, const pcl::isomatch::Signatur
             pcl::isomatch::SignatureMatch &match, double &dissimilarity, std::string &error)
 {
   const bool spectral = options.method != pcl::isomatch::SignatureMethod::GDM;
-  pcl::isomatch::SignatureMatrix signatures[2];
+  pcl::isomatch::RowMajorMatrixXf signatures[2];
   pcl::isomatch::SpectralSignature spectral_signatures[2];
   for (int s = 0; s < 2; ++s)
   {

@@ -66,7 +66,7 @@ saveCloudAtomically (const std::string &path, const pcl::PointCloud<PointT> &clo
       error);
 }
 void
-printWritten (const std::string &output, const pcl::isomatch::SignatureMatrix &rows)
+printWritten (const std::string &output, const pcl::isomatch::RowMajorMatrixXf &rows)
 {
   print_info ("Wrote "); print_value ("%s", output.c_str ()); print_info (" (");
   print_value ("%ld", static_cast<long> (rows.rows ())); print_info (" × ");

@@ -71,7 +71,7 @@ BenchmarkInputs::sampleShape (const std::string &shape, std::size_t points,
 
 bool
 BenchmarkInputs::cachedSignature (const std::string &shape, int reference_points, bool paper_variant,
-                                  SignatureMatrix &signature, std::string &error)
+                                  RowMajorMatrixXf &signature, std::string &error)
 {
   // The folder name holds every setting that shapes the signature, so no two settings share a file.
   const std::string source = hasData () ? fs::path (options_.data_folder).lexically_normal ().filename ().string ()
@@ -115,14 +115,14 @@ BenchmarkInputs::cachedSignature (const std::string &shape, int reference_points
 }
 
 bool
-BenchmarkInputs::matchSignatures (int reference_points, bool paper_variant, const SignatureMatrix *&x,
-                                  const SignatureMatrix *&y, std::string &error)
+BenchmarkInputs::matchSignatures (int reference_points, bool paper_variant, const RowMajorMatrixXf *&x,
+                                  const RowMajorMatrixXf *&y, std::string &error)
 {
   const auto key = std::make_pair (reference_points, paper_variant);
   auto found = match_signatures_.find (key);
   if (found == match_signatures_.end ())
   {
-    std::pair<SignatureMatrix, SignatureMatrix> pair;
+    std::pair<RowMajorMatrixXf, RowMajorMatrixXf> pair;
     const auto shapes = matchShapes ();
     if (!cachedSignature (shapes.first, reference_points, paper_variant, pair.first, error) ||
         !cachedSignature (shapes.second, reference_points, paper_variant, pair.second, error))
@@ -135,7 +135,7 @@ BenchmarkInputs::matchSignatures (int reference_points, bool paper_variant, cons
 }
 
 bool
-BenchmarkInputs::collectionSignatures (const std::vector<SignatureMatrix> *&signatures,
+BenchmarkInputs::collectionSignatures (const std::vector<RowMajorMatrixXf> *&signatures,
                                        const std::vector<std::string> *&names, std::string &error)
 {
   if (!hasData ())
@@ -157,7 +157,7 @@ BenchmarkInputs::collectionSignatures (const std::vector<SignatureMatrix> *&sign
     }
     std::sort (stems.begin (), stems.end ());
 
-    std::vector<SignatureMatrix> computed (stems.size ());
+    std::vector<RowMajorMatrixXf> computed (stems.size ());
     for (std::size_t i = 0; i < stems.size (); ++i)
       if (!cachedSignature (stems[i], kCollectionReferencePoints, false, computed[i], error))
         return false;

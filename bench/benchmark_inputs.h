@@ -75,7 +75,7 @@ public:
     * \param[out] error one line, set when false is returned
     */
   bool
-  matchSignatures (int reference_points, bool paper_variant, const SignatureMatrix *&x, const SignatureMatrix *&y,
+  matchSignatures (int reference_points, bool paper_variant, const RowMajorMatrixXf *&x, const RowMajorMatrixXf *&y,
                    std::string &error);
 
   /** \brief The kCollectionReferencePoints signatures of every *.ply of the data folder, in file name order.
@@ -84,19 +84,19 @@ public:
     * \param[out] error one line, set when false is returned (also when there is no data folder)
     */
   bool
-  collectionSignatures (const std::vector<SignatureMatrix> *&signatures,
+  collectionSignatures (const std::vector<RowMajorMatrixXf> *&signatures,
                         const std::vector<std::string> *&names, std::string &error);
 
 private:
   /** \brief The signature of one shape, read from the cache or computed and written there. */
   bool
-  cachedSignature (const std::string &shape, int reference_points, bool paper_variant, SignatureMatrix &signature,
+  cachedSignature (const std::string &shape, int reference_points, bool paper_variant, RowMajorMatrixXf &signature,
                    std::string &error);
 
   BenchOptions options_;
   std::vector<SyntheticShape> synthetic_;
-  std::map<std::pair<int, bool>, std::pair<SignatureMatrix, SignatureMatrix>> match_signatures_;
-  std::vector<SignatureMatrix> collection_;
+  std::map<std::pair<int, bool>, std::pair<RowMajorMatrixXf, RowMajorMatrixXf>> match_signatures_;
+  std::vector<RowMajorMatrixXf> collection_;
   std::vector<std::string> collection_names_;
 };
 } // namespace bench

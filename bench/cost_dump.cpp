@@ -31,7 +31,7 @@ littleEndian ()
 // NumPy's .npy format 1.0: magic, version, a little-endian header length, a Python dict literal
 // padded with spaces to a multiple of 64 bytes and ended by '\n', then the raw values.
 bool
-writeNpy (const std::string &path, const CostMatrix &matrix)
+writeNpy (const std::string &path, const RowMajorMatrixXf &matrix)
 {
   std::ostringstream dict;
   dict << "{'descr': '" << (littleEndian () ? '<' : '>') << "f4', 'fortran_order': False, 'shape': ("
@@ -81,11 +81,11 @@ dumpCostMatrices (BenchmarkInputs &inputs, const std::string &folder, std::strin
   for (std::size_t i = 0; i < kMatchSizes.size (); ++i)
   {
     const int n = kMatchSizes[i];
-    const SignatureMatrix *x = nullptr, *y = nullptr;
+    const RowMajorMatrixXf *x = nullptr, *y = nullptr;
     SignatureMatch match;
     if (!inputs.matchSignatures (n, false, x, y, error) || !matchSignatures (*x, *y, match, error))
       return false;
-    const CostMatrix cost = chiSquareCostMatrix (*x, *y);
+    const RowMajorMatrixXf cost = chiSquareCostMatrix (*x, *y);
     const std::string name = "chi2_cost_" + std::to_string (n) + ".npy";
     if (!writeFileAtomically ((fs::path (folder) / name).string (),
                               [&cost] (const std::string &temporary) { return writeNpy (temporary, cost); }, error))

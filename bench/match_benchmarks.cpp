@@ -18,7 +18,7 @@ namespace
 void
 matchBenchmark (benchmark::State &state, BenchmarkInputs &inputs, bool paper_variant)
 {
-  const SignatureMatrix *x = nullptr, *y = nullptr;
+  const RowMajorMatrixXf *x = nullptr, *y = nullptr;
   std::string error;
   if (!inputs.matchSignatures (static_cast<int> (state.range (0)), paper_variant, x, y, error))
   {
@@ -45,14 +45,14 @@ matchBenchmark (benchmark::State &state, BenchmarkInputs &inputs, bool paper_var
 void
 assignmentBenchmark (benchmark::State &state, BenchmarkInputs &inputs)
 {
-  const SignatureMatrix *x = nullptr, *y = nullptr;
+  const RowMajorMatrixXf *x = nullptr, *y = nullptr;
   std::string error;
   if (!inputs.matchSignatures (static_cast<int> (state.range (0)), false, x, y, error))
   {
     state.SkipWithError (error.c_str ());
     return;
   }
-  const CostMatrix cost = chiSquareCostMatrix (*x, *y);
+  const RowMajorMatrixXf cost = chiSquareCostMatrix (*x, *y);
   std::vector<int> row_to_column;
   double total = 0;
   for (auto _ : state)

@@ -17,7 +17,7 @@ namespace
 void
 retrievalBenchmark (benchmark::State &state, BenchmarkInputs &inputs)
 {
-  const std::vector<SignatureMatrix> *signatures = nullptr;
+  const std::vector<RowMajorMatrixXf> *signatures = nullptr;
   const std::vector<std::string> *names = nullptr;
   std::string error;
   if (!inputs.collectionSignatures (signatures, names, error))

@@ -199,7 +199,7 @@ registerShortestPathBenchmarks (BenchmarkInputs &inputs)
       fps.setInputGraph (std::make_shared<const GeodesicGraph> (input.component));
       std::vector<pcl::index_t> references;
       Eigen::MatrixXf gdm;
-      DistanceRows surface_distances;
+      RowMajorMatrixXf surface_distances;
       const auto compute = [&] {
         return with_surface ? fps.compute (references, gdm, surface_distances) : fps.compute (references, gdm);
       };

@@ -138,7 +138,7 @@ squaredEuclideanDissimilarity (const std::vector<SpectralSignature> &signatures,
     for (std::ptrdiff_t j = i + 1; j < n; ++j)
     {
       const Eigen::MatrixXf &a = rows[static_cast<std::size_t> (i)], &b = rows[static_cast<std::size_t> (j)];
-      CostMatrix cost (a.rows (), b.rows ());
+      RowMajorMatrixXf cost (a.rows (), b.rows ());
       for (Eigen::Index r = 0; r < a.rows (); ++r)
         for (Eigen::Index c = 0; c < b.rows (); ++c)
           cost (r, c) = (a.row (r) - b.row (c)).squaredNorm ();

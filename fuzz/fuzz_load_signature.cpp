@@ -11,7 +11,7 @@ LLVMFuzzerTestOneInput (const std::uint8_t *data, std::size_t size)
 {
   using pcl::isomatch::fuzz::require;
   const std::string path = pcl::isomatch::fuzz::writeInput (data, size, ".pcd");
-  pcl::isomatch::SignatureMatrix signature;
+  pcl::isomatch::RowMajorMatrixXf signature;
   std::string error;
   if (!pcl::isomatch::loadSignature (path, signature, error))
   {

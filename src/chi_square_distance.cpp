@@ -19,7 +19,7 @@ chiSquareDistance (const float *a, const float *b, int bins)
 }
 
 void
-chiSquareCostMatrix (const SignatureMatrix &x, const SignatureMatrix &y, CostMatrix &cost)
+chiSquareCostMatrix (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y, RowMajorMatrixXf &cost)
 {
   assert (x.cols () == y.cols ());
   const auto rows = static_cast<int> (x.rows ());
@@ -39,10 +39,10 @@ chiSquareCostMatrix (const SignatureMatrix &x, const SignatureMatrix &y, CostMat
       .cost_matrix (scratch.x_groups, scratch.y_by_bin.data (), columns, cost.data (), scratch.terms);
 }
 
-CostMatrix
-chiSquareCostMatrix (const SignatureMatrix &x, const SignatureMatrix &y)
+RowMajorMatrixXf
+chiSquareCostMatrix (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y)
 {
-  CostMatrix cost;
+  RowMajorMatrixXf cost;
   chiSquareCostMatrix (x, y, cost);
   return cost;
 }

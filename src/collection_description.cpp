@@ -24,7 +24,7 @@ describeCollection (const std::vector<CollectionEntry> &entries,
 {
   namespace fs = std::filesystem;
   result = CollectionDescriptors ();
-  result.descriptors.assign (methods.size (), std::vector<SignatureMatrix> (entries.size ()));
+  result.descriptors.assign (methods.size (), std::vector<RowMajorMatrixXf> (entries.size ()));
   result.describe_seconds.assign (methods.size (), 0.0);
   for (const auto &method : methods)
   {
@@ -72,7 +72,7 @@ describeCollection (const std::vector<CollectionEntry> &entries,
         complete = false;
         break;
       }
-      SignatureMatrix &descriptor = result.descriptors[m][static_cast<std::size_t> (s)];
+      RowMajorMatrixXf &descriptor = result.descriptors[m][static_cast<std::size_t> (s)];
       const std::string path = descriptorCachePath (cache_folder, *methods[m], per_shape.surface, entry);
       std::string cache_error;
       if (fs::exists (path) && loadDescriptor (path, descriptor, cache_error))

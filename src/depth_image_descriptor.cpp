@@ -103,8 +103,8 @@ renderDepthImages (const pcl::PointCloud<pcl::PointXYZ> &normalised, const Depth
 {
   const int size = parameters.image_size;
   DepthImages images;
-  for (DepthImage &image : images)
-    image = DepthImage::Zero (size, size);
+  for (RowMajorMatrixXf &image : images)
+    image = RowMajorMatrixXf::Zero (size, size);
   const pcl::PointCloud<pcl::PointXYZ>::ConstPtr cloud (new pcl::PointCloud<pcl::PointXYZ> (normalised));
   const std::vector<float> radii = splatRadii (cloud, parameters);
   const float pixels_per_unit = 0.5f * static_cast<float> (size);
@@ -118,7 +118,8 @@ renderDepthImages (const pcl::PointCloud<pcl::PointXYZ> &normalised, const Depth
       // Columns follow the next axis, rows the one after, for both views along this axis.
       const float s = p[(axis + 1) % 3], t = p[(axis + 2) % 3];
       const float near_plus = 0.5f * (1.f + p[axis]), near_minus = 0.5f * (1.f - p[axis]);
-      DepthImage &plus = images[static_cast<std::size_t> (2 * axis)], &minus = images[static_cast<std::size_t> (2 * axis + 1)];
+      RowMajorMatrixXf &plus = images[static_cast<std::size_t> (2 * axis)];
+      RowMajorMatrixXf &minus = images[static_cast<std::size_t> (2 * axis + 1)];
       const int c0 = std::max (0, static_cast<int> (std::ceil ((s - r + 1.f) * pixels_per_unit - 0.5f)));
       const int c1 = std::min (size - 1, static_cast<int> (std::floor ((s + r + 1.f) * pixels_per_unit - 0.5f)));
       const int r0 = std::max (0, static_cast<int> (std::ceil ((t - r + 1.f) * pixels_per_unit - 0.5f)));
@@ -138,7 +139,7 @@ renderDepthImages (const pcl::PointCloud<pcl::PointXYZ> &normalised, const Depth
 }
 
 Eigen::VectorXf
-lowFrequencyMagnitudes (const DepthImage &image, int max_frequency)
+lowFrequencyMagnitudes (const RowMajorMatrixXf &image, int max_frequency)
 {
   const int k = std::max (0, max_frequency);
   const auto height = static_cast<int> (image.rows ()), width = static_cast<int> (image.cols ());
@@ -179,7 +180,7 @@ lowFrequencyMagnitudes (const DepthImage &image, int max_frequency)
 
 bool
 computeDepthImageDescriptor (const pcl::PointCloud<pcl::PointNormal> &surface, const DepthImageParameters &parameters,
-                             SignatureMatrix &descriptor, std::string &error, DepthImages *images)
+                             RowMajorMatrixXf &descriptor, std::string &error, DepthImages *images)
 {
   if (parameters.max_frequency < 0 || parameters.image_size < 2 * parameters.max_frequency + 1 ||
       parameters.splat_neighbours < 1)
@@ -209,7 +210,7 @@ saveDepthImages (const std::string &prefix, const DepthImages &images, std::stri
   const char *const suffixes[] = {"_px.png", "_nx.png", "_py.png", "_ny.png", "_pz.png", "_nz.png"};
   for (std::size_t v = 0; v < images.size (); ++v)
   {
-    const DepthImage &image = images[v];
+    const RowMajorMatrixXf &image = images[v];
     std::vector<unsigned char> grey (static_cast<std::size_t> (image.size ()));
     for (Eigen::Index i = 0; i < image.size (); ++i)
       grey[static_cast<std::size_t> (i)] =

@@ -14,7 +14,7 @@ namespace pcl
 namespace isomatch
 {
 bool
-computeDissimilarityMatrix (const std::vector<SignatureMatrix> &signatures, int threads,
+computeDissimilarityMatrix (const std::vector<RowMajorMatrixXf> &signatures, int threads,
                             Eigen::MatrixXd &dissimilarity, std::string &error)
 {
   const std::size_t count = signatures.size ();

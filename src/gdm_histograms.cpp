@@ -39,7 +39,7 @@ normaliseGDM (const Eigen::MatrixXf &gdm)
   return gdm / static_cast<float> (sum);
 }
 
-SignatureMatrix
+RowMajorMatrixXf
 computeGDMHistograms (const Eigen::MatrixXf &normalised_gdm, int bins)
 {
   const bool valid = normalised_gdm.size () > 0 && normalised_gdm.allFinite ();
@@ -48,7 +48,7 @@ computeGDMHistograms (const Eigen::MatrixXf &normalised_gdm, int bins)
   return computeGDMHistograms (normalised_gdm, bins, max_value > 0.f ? max_value : 1.f);
 }
 
-SignatureMatrix
+RowMajorMatrixXf
 computeGDMHistograms (const Eigen::MatrixXf &gdm, int bins, float range)
 {
   const Eigen::Index n = gdm.rows ();
@@ -72,7 +72,7 @@ computeGDMHistograms (const Eigen::MatrixXf &gdm, int bins, float range)
   const float scale = static_cast<float> (bins) / range;
   // Integer counts, divided once: every bin is its exact fraction, correctly rounded.
   const float entries = static_cast<float> (n - 1);
-  SignatureMatrix signature (n, bins);
+  RowMajorMatrixXf signature (n, bins);
   std::vector<int> counts (bins);
   for (Eigen::Index i = 0; i < n; ++i)
   {
@@ -120,12 +120,12 @@ countRow (const float *row, Eigen::Index vertices, const RowBins &first, const R
 
 /** The histograms of \a first and \a second side by side, each row of each summing to 1, or an
   * empty matrix after a PCL_ERROR of \a method's. */
-SignatureMatrix
-countRows (const char *method, const DistanceRows &surface_distances, const RowBins &first, const RowBins &second,
+RowMajorMatrixXf
+countRows (const char *method, const RowMajorMatrixXf &surface_distances, const RowBins &first, const RowBins &second,
            unsigned int threads)
 {
   const Eigen::Index n = surface_distances.rows ();
-  SignatureMatrix signature (n, first.bins + second.bins);
+  RowMajorMatrixXf signature (n, first.bins + second.bins);
   // 0: fine, 1: a negative or NaN distance, 2: nothing to count; rows are independent, so the
   // thread count does not change the result.
   std::vector<int> row_state (static_cast<std::size_t> (n), 0);
@@ -179,8 +179,8 @@ checkRange (const char *method, float range)
 constexpr RowBins kNoBins = {0, 0.f, -std::numeric_limits<float>::infinity ()};
 } // namespace
 
-SignatureMatrix
-computeSurfaceDistanceHistograms (const DistanceRows &surface_distances, int bins, float range, bool local,
+RowMajorMatrixXf
+computeSurfaceDistanceHistograms (const RowMajorMatrixXf &surface_distances, int bins, float range, bool local,
                                   unsigned int threads)
 {
   const char *const method = "computeSurfaceDistanceHistograms";
@@ -198,8 +198,8 @@ computeSurfaceDistanceHistograms (const DistanceRows &surface_distances, int bin
   return countRows (method, surface_distances, {bins, static_cast<float> (bins) / range, limit}, kNoBins, threads);
 }
 
-SignatureMatrix
-computeSurfaceAndLocalDistanceHistograms (const DistanceRows &surface_distances, int bins, float range,
+RowMajorMatrixXf
+computeSurfaceAndLocalDistanceHistograms (const RowMajorMatrixXf &surface_distances, int bins, float range,
                                           int local_bins, float local_range, unsigned int threads)
 {
   const char *const method = "computeSurfaceAndLocalDistanceHistograms";
@@ -217,8 +217,8 @@ computeSurfaceAndLocalDistanceHistograms (const DistanceRows &surface_distances,
                     {local_bins, static_cast<float> (local_bins) / local_range, local_range}, threads);
 }
 
-SignatureMatrix
-computeCentralityDistanceHistograms (const DistanceRows &surface_distances, int bins, float range, int classes)
+RowMajorMatrixXf
+computeCentralityDistanceHistograms (const RowMajorMatrixXf &surface_distances, int bins, float range, int classes)
 {
   const Eigen::Index n = surface_distances.rows (), vertices = surface_distances.cols ();
   if (bins < 1 || classes < 1 || n < 1 || vertices < 1)
@@ -271,7 +271,7 @@ computeCentralityDistanceHistograms (const DistanceRows &surface_distances, int 
 
   const float scale = static_cast<float> (bins) / range;
   const double entries = static_cast<double> (finite_centralities.size ());
-  SignatureMatrix signature (n, bins * classes);
+  RowMajorMatrixXf signature (n, bins * classes);
   std::vector<long> counts (static_cast<std::size_t> (bins * classes));
   for (Eigen::Index i = 0; i < n; ++i)
   {

@@ -156,14 +156,14 @@ GeodesicFPS::compute (std::vector<pcl::index_t> &reference_indices, Eigen::Matri
 
 bool
 GeodesicFPS::compute (std::vector<pcl::index_t> &reference_indices, Eigen::MatrixXf &gdm,
-                      DistanceRows &surface_distances)
+                      RowMajorMatrixXf &surface_distances)
 {
   return computeRows (reference_indices, gdm, &surface_distances);
 }
 
 bool
 GeodesicFPS::computeRows (std::vector<pcl::index_t> &reference_indices, Eigen::MatrixXf &gdm,
-                          DistanceRows *surface_distances)
+                          RowMajorMatrixXf *surface_distances)
 {
   if (!graph_ || graph_->getNumberOfVertices () == 0)
   {
@@ -217,14 +217,14 @@ GeodesicFPS::computeRows (std::vector<pcl::index_t> &reference_indices, Eigen::M
 
 Eigen::MatrixXf
 GeodesicFPS::sampleWithGDM (const GeodesicGraph &component, const std::vector<Index> &vertex_of,
-                            std::vector<Index> &chosen, DistanceRows *surface_distances) const
+                            std::vector<Index> &chosen, RowMajorMatrixXf *surface_distances) const
 {
   const auto n = static_cast<Eigen::Index> (chosen.size ());
   // Every row runs to the end, 16 at a time: BatchedShortestPaths gives Dijkstra's distances
   // bit for bit, and costs less per row than a Dijkstra run stopped once the row's points are
   // settled. row_distances (i, t) is the distance from point i to point t; rows 0 and 1 set the
   // row order.
-  DistanceRows row_distances (n, n);
+  RowMajorMatrixXf row_distances (n, n);
   std::vector<std::vector<Index>> batches;
   std::vector<Index> order;
   Eigen::MatrixXf gdm (n, n);
@@ -282,7 +282,7 @@ GeodesicFPS::sampleWithGDM (const GeodesicGraph &component, const std::vector<In
 }
 
 std::vector<GeodesicFPS::Index>
-GeodesicFPS::rowOrder (const DistanceRows &row_distances)
+GeodesicFPS::rowOrder (const RowMajorMatrixXf &row_distances)
 {
   std::vector<Index> order (static_cast<std::size_t> (row_distances.rows ()));
   std::iota (order.begin (), order.end (), Index{0});

@@ -11,10 +11,10 @@ namespace isomatch
 namespace
 {
 // A normalised histogram of \a values over [0, maximum]; the maximum falls in the last bin.
-SignatureMatrix
+RowMajorMatrixXf
 histogramOf (const std::vector<double> &values, double maximum, int bins)
 {
-  SignatureMatrix histogram = SignatureMatrix::Zero (1, bins);
+  RowMajorMatrixXf histogram = RowMajorMatrixXf::Zero (1, bins);
   if (values.empty ())
     return histogram;
   const double scale = maximum > 0 ? bins / maximum : 0.0;
@@ -34,7 +34,7 @@ maximumOf (const std::vector<double> &values)
 }
 } // namespace
 
-SignatureMatrix
+RowMajorMatrixXf
 computeD2Histogram (const pcl::PointCloud<pcl::PointNormal> &surface, int points, int bins, unsigned seed)
 {
   // Points are drawn with replacement by index; the surfels are already uniform per unit area.
@@ -51,7 +51,7 @@ computeD2Histogram (const pcl::PointCloud<pcl::PointNormal> &surface, int points
   return histogramOf (distances, maximumOf (distances), bins);
 }
 
-SignatureMatrix
+RowMajorMatrixXf
 computeG2Histogram (const Eigen::MatrixXf &gdm, int bins)
 {
   std::vector<double> distances;
@@ -61,7 +61,7 @@ computeG2Histogram (const Eigen::MatrixXf &gdm, int bins)
   return histogramOf (distances, maximumOf (distances), bins);
 }
 
-SignatureMatrix
+RowMajorMatrixXf
 computeMu2Histogram (const Eigen::MatrixXf &gdm, int bins)
 {
   std::vector<double> mu2 (static_cast<std::size_t> (gdm.rows ()));
@@ -71,13 +71,13 @@ computeMu2Histogram (const Eigen::MatrixXf &gdm, int bins)
 }
 
 double
-l1Distance (const SignatureMatrix &a, const SignatureMatrix &b)
+l1Distance (const RowMajorMatrixXf &a, const RowMajorMatrixXf &b)
 {
   return (a - b).cwiseAbs ().cast<double> ().sum ();
 }
 
 double
-jensenShannonDivergence (const SignatureMatrix &a, const SignatureMatrix &b)
+jensenShannonDivergence (const RowMajorMatrixXf &a, const RowMajorMatrixXf &b)
 {
   double divergence = 0.0;
   for (Eigen::Index k = 0; k < a.size (); ++k)

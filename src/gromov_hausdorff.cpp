@@ -23,7 +23,7 @@ using SortedRows = std::vector<std::vector<float>>;
 
 // D_x for every point x: the distances of row x, sorted.
 SortedRows
-sortedRows (const DistanceMatrix &m)
+sortedRows (const RowMajorMatrixXf &m)
 {
   SortedRows rows (static_cast<std::size_t> (m.rows ()));
   for (Eigen::Index i = 0; i < m.rows (); ++i)
@@ -91,7 +91,7 @@ seedPairs (const SortedRows &x, const SortedRows &y)
 class GreedyCorrespondence
 {
 public:
-  GreedyCorrespondence (const DistanceMatrix &x, const DistanceMatrix &y) : x_ (x), y_ (y) {}
+  GreedyCorrespondence (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y) : x_ (x), y_ (y) {}
 
   // The distortion of the correspondence grown from (a, b), or infinity as soon as it reaches
   // \a bound; the pairs are left in pairs ().
@@ -145,7 +145,7 @@ private:
   // the pairs so far (ties: the lowest index), and that distortion. Reads rows of \a to for its
   // columns, the matrices being symmetric, so the inner loop runs over contiguous memory.
   std::pair<int, float>
-  bestPartner (const DistanceMatrix &from, const std::vector<int> &from_pairs, const DistanceMatrix &to,
+  bestPartner (const RowMajorMatrixXf &from, const std::vector<int> &from_pairs, const RowMajorMatrixXf &to,
                const std::vector<int> &to_pairs, int point)
   {
     const auto n = static_cast<std::size_t> (to.rows ());
@@ -168,14 +168,15 @@ private:
     return {static_cast<int> (best - cost_.begin ()), *best};
   }
 
-  const DistanceMatrix &x_, &y_;
+  const RowMajorMatrixXf &x_, &y_;
   std::vector<int> px_, py_;
   std::vector<float> cost_;
 };
 } // namespace
 
 double
-correspondenceDistortion (const DistanceMatrix &x, const DistanceMatrix &y, const PointCorrespondence &correspondence)
+correspondenceDistortion (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y,
+                          const PointCorrespondence &correspondence)
 {
   double distortion = 0.0;
   for (const auto &[a, b] : correspondence)
@@ -200,7 +201,7 @@ isCorrespondence (const PointCorrespondence &correspondence, int x_points, int y
 }
 
 double
-gromovHausdorffLowerBound (const DistanceMatrix &x, const DistanceMatrix &y)
+gromovHausdorffLowerBound (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y)
 {
   if (x.rows () == 0 || y.rows () == 0)
     return 0.0;
@@ -219,7 +220,7 @@ gromovHausdorffLowerBound (const DistanceMatrix &x, const DistanceMatrix &y)
 }
 
 double
-gromovHausdorffUpperBound (const DistanceMatrix &x, const DistanceMatrix &y, PointCorrespondence *correspondence)
+gromovHausdorffUpperBound (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y, PointCorrespondence *correspondence)
 {
   if (correspondence)
     correspondence->clear ();

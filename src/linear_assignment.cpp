@@ -79,7 +79,7 @@ struct Workspace
 class AssignmentSolver
 {
 public:
-  AssignmentSolver (const CostMatrix &cost, float cost_spread, Workspace &workspace)
+  AssignmentSolver (const RowMajorMatrixXf &cost, float cost_spread, Workspace &workspace)
   : kernels_ (detail::assignmentKernels (detail::bestInstructionSet ()))
   , n_ (static_cast<int> (cost.rows ()))
   , cost_ (cost.data ())
@@ -322,14 +322,14 @@ private:
 };
 
 std::string
-shapeOf (const CostMatrix &cost)
+shapeOf (const RowMajorMatrixXf &cost)
 {
   return std::to_string (cost.rows ()) + "×" + std::to_string (cost.cols ());
 }
 } // namespace
 
 bool
-solveLinearAssignment (const CostMatrix &cost, std::vector<int> &row_to_column,
+solveLinearAssignment (const RowMajorMatrixXf &cost, std::vector<int> &row_to_column,
                        double &total_cost, std::string &error)
 {
   if (cost.rows () == 0 || cost.cols () == 0)

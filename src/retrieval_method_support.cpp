@@ -62,7 +62,7 @@ describeAreaSource ()
 }
 
 bool
-DescriptorDistanceMethod::dissimilarityMatrix (const std::vector<SignatureMatrix> &descriptors, int threads,
+DescriptorDistanceMethod::dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads,
                                                Eigen::MatrixXd &dissimilarity, std::string &error) const
 {
   const auto count = static_cast<Eigen::Index> (descriptors.size ());

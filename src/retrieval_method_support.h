@@ -37,11 +37,11 @@ describeAreaSource ();
 class DescriptorDistanceMethod : public RetrievalMethod
 {
 public:
-  using Distance = std::function<double (const SignatureMatrix &, const SignatureMatrix &)>;
+  using Distance = std::function<double (const RowMajorMatrixXf &, const RowMajorMatrixXf &)>;
   DescriptorDistanceMethod (Distance distance) : distance_ (std::move (distance)) {}
 
   bool
-  dissimilarityMatrix (const std::vector<SignatureMatrix> &descriptors, int threads,
+  dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads,
                        Eigen::MatrixXd &dissimilarity, std::string &error) const override;
 
 private:

@@ -66,7 +66,7 @@ public:
   }
 
   bool
-  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
   {
     SignatureResult result;
     if (!sharedSignature (surface, parameters_, result, error))
@@ -86,12 +86,12 @@ public:
   }
 
   bool
-  dissimilarityMatrix (const std::vector<SignatureMatrix> &descriptors, int threads,
+  dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads,
                        Eigen::MatrixXd &dissimilarity, std::string &error) const override
   {
     if (area_weight_ <= 0.0)
       return computeDissimilarityMatrix (descriptors, threads, dissimilarity, error);
-    std::vector<SignatureMatrix> signatures;
+    std::vector<RowMajorMatrixXf> signatures;
     std::vector<double> areas;
     for (const auto &d : descriptors)
     {
@@ -132,7 +132,7 @@ public:
            " seed=" + std::to_string (seed_);
   }
   bool
-  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
   {
     if (surface.points->empty ())
     {
@@ -151,7 +151,7 @@ private:
 class GeodesicDistributionMethod : public DescriptorDistanceMethod
 {
 public:
-  using FromGDM = std::function<SignatureMatrix (const Eigen::MatrixXf &, int)>;
+  using FromGDM = std::function<RowMajorMatrixXf (const Eigen::MatrixXf &, int)>;
   GeodesicDistributionMethod (std::string name, std::string title, SignatureParameters parameters,
                               FromGDM from_gdm, Distance distance)
   : DescriptorDistanceMethod (std::move (distance)), name_ (std::move (name)), title_ (std::move (title)),
@@ -165,7 +165,7 @@ public:
     return name_ + " " + describeSignatureParameters (parameters_) + " distribution_bins=" + std::to_string (kGlobalHistogramBins);
   }
   bool
-  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
   {
     SignatureResult result;
     if (!sharedSignature (surface, parameters_, result, error))
@@ -189,7 +189,7 @@ public:
   std::string getTitle () const override { return "PCL ESF"; }
   std::string describeParameters () const override { return "esf pcl-1.13 default"; }
   bool
-  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
   {
     pcl::PointCloud<pcl::PointXYZ>::Ptr points (new pcl::PointCloud<pcl::PointXYZ>);
     pcl::copyPointCloud (*surface.points, *points);
@@ -204,7 +204,7 @@ public:
       error = "PCL's ESF returned no descriptor";
       return false;
     }
-    descriptor = SignatureMatrix::Map (signature[0].histogram, 1, pcl::ESFSignature640::descriptorSize ());
+    descriptor = RowMajorMatrixXf::Map (signature[0].histogram, 1, pcl::ESFSignature640::descriptorSize ());
     return true;
   }
 };
@@ -216,7 +216,7 @@ class GromovHausdorffMethod : public DescriptorDistanceMethod
 public:
   explicit GromovHausdorffMethod (SignatureParameters parameters)
   : DescriptorDistanceMethod (
-        [] (const SignatureMatrix &a, const SignatureMatrix &b) { return gromovHausdorffUpperBound (a, b); }),
+        [] (const RowMajorMatrixXf &a, const RowMajorMatrixXf &b) { return gromovHausdorffUpperBound (a, b); }),
     parameters_ (gdmOnly (parameters, kGromovHausdorffPoints))
   {
     parameters_.sampling = SamplingMethod::FARTHEST_POINT;
@@ -229,7 +229,7 @@ public:
     return "memoli05 " + describeSignatureParameters (parameters_) + " normalisation=diameter";
   }
   bool
-  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
   {
     SignatureResult result;
     if (!sharedSignature (surface, parameters_, result, error))
@@ -262,7 +262,7 @@ public:
            " splat_neighbours=" + std::to_string (parameters_.splat_neighbours) + " pose=pca-centroid-box";
   }
   bool
-  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
   {
     return computeDepthImageDescriptor (*surface.points, parameters_, descriptor, error);
   }
@@ -278,18 +278,18 @@ class AreaMethod : public DescriptorDistanceMethod
 public:
   AreaMethod ()
   : DescriptorDistanceMethod (
-        [] (const SignatureMatrix &a, const SignatureMatrix &b) { return logSizeDifference (a (0, 0), b (0, 0)); })
+        [] (const RowMajorMatrixXf &a, const RowMajorMatrixXf &b) { return logSizeDifference (a (0, 0), b (0, 0)); })
   {}
   std::string getName () const override { return "area"; }
   std::string getTitle () const override { return "Surface area alone"; }
   std::string describeParameters () const override { return "area " + describeAreaSource (); }
   bool
-  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
   {
     double area = 0.0;
     if (!describeArea (surface, area, error))
       return false;
-    descriptor = SignatureMatrix::Constant (1, 1, static_cast<float> (area));
+    descriptor = RowMajorMatrixXf::Constant (1, 1, static_cast<float> (area));
     return true;
   }
 };

@@ -18,11 +18,11 @@ constexpr const char *kSpectralSignatureField = "spectral_signature";
 /** \brief The rows of the float field \a field_name of a .pcd, whatever their values; refused
   * with one line for a missing, unreadable, truncated or corrupt file or a missing field. */
 bool
-readSignatureField (const std::string &path, const char *field_name, SignatureMatrix &signature, std::string &error);
+readSignatureField (const std::string &path, const char *field_name, RowMajorMatrixXf &signature, std::string &error);
 
 /** \brief Write \a signature as a binary .pcd of one float field, atomically. */
 bool
-writeSignatureField (const std::string &path, const char *field_name, const SignatureMatrix &signature,
+writeSignatureField (const std::string &path, const char *field_name, const RowMajorMatrixXf &signature,
                      std::string &error);
 } // namespace detail
 } // namespace isomatch

@@ -11,14 +11,14 @@ namespace isomatch
 namespace
 {
 std::string
-shapeOf (const SignatureMatrix &signature)
+shapeOf (const RowMajorMatrixXf &signature)
 {
   return std::to_string (signature.rows ()) + "×" + std::to_string (signature.cols ());
 }
 
 /** χ² compares histograms: a negative or non-finite bin would make eq. 3 meaningless. */
 bool
-holdsHistograms (const SignatureMatrix &signature)
+holdsHistograms (const RowMajorMatrixXf &signature)
 {
   const detail::ValueRange range =
       detail::valueRange (signature.data (), static_cast<std::size_t> (signature.size ()));
@@ -27,7 +27,7 @@ holdsHistograms (const SignatureMatrix &signature)
 } // namespace
 
 bool
-matchSignatures (const SignatureMatrix &x, const SignatureMatrix &y, SignatureMatch &match,
+matchSignatures (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y, SignatureMatch &match,
                  std::string &error)
 {
   if (x.size () == 0 || y.size () == 0)
@@ -50,7 +50,7 @@ matchSignatures (const SignatureMatrix &x, const SignatureMatrix &y, SignatureMa
   }
 
   // Kept per thread: a fresh N × N matrix for every pair would take its page faults anew.
-  thread_local CostMatrix cost;
+  thread_local RowMajorMatrixXf cost;
   chiSquareCostMatrix (x, y, cost);
   std::vector<int> assignment;
   double dissimilarity = 0.;

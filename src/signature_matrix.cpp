@@ -18,7 +18,7 @@ namespace isomatch
 namespace detail
 {
 bool
-readSignatureField (const std::string &path, const char *field_name, SignatureMatrix &signature, std::string &error)
+readSignatureField (const std::string &path, const char *field_name, RowMajorMatrixXf &signature, std::string &error)
 {
   if (!detail::checkInputFile (path, "signature", error))
     return false;
@@ -66,7 +66,7 @@ readSignatureField (const std::string &path, const char *field_name, SignatureMa
             "regenerate it with pcl_isomatch_signature";
     return false;
   }
-  SignatureMatrix loaded (static_cast<Eigen::Index> (rows), static_cast<Eigen::Index> (bins));
+  RowMajorMatrixXf loaded (static_cast<Eigen::Index> (rows), static_cast<Eigen::Index> (bins));
   for (std::size_t i = 0; i < rows; ++i)
   {
     const std::uint8_t *point =
@@ -78,7 +78,7 @@ readSignatureField (const std::string &path, const char *field_name, SignatureMa
 }
 
 bool
-writeSignatureField (const std::string &path, const char *field_name, const SignatureMatrix &signature,
+writeSignatureField (const std::string &path, const char *field_name, const RowMajorMatrixXf &signature,
                      std::string &error)
 {
   pcl::PCLPointCloud2 blob;
@@ -109,9 +109,9 @@ writeSignatureField (const std::string &path, const char *field_name, const Sign
 } // namespace detail
 
 bool
-loadSignature (const std::string &path, SignatureMatrix &signature, std::string &error)
+loadSignature (const std::string &path, RowMajorMatrixXf &signature, std::string &error)
 {
-  SignatureMatrix loaded;
+  RowMajorMatrixXf loaded;
   if (!detail::readSignatureField (path, detail::kGDMSignatureField, loaded, error))
     return false;
   // Written as !(0 <= bin <= 1) so that NaN fails too. Signatures are normalised histograms;
@@ -127,9 +127,9 @@ loadSignature (const std::string &path, SignatureMatrix &signature, std::string 
 }
 
 bool
-loadDescriptor (const std::string &path, SignatureMatrix &descriptor, std::string &error)
+loadDescriptor (const std::string &path, RowMajorMatrixXf &descriptor, std::string &error)
 {
-  SignatureMatrix loaded;
+  RowMajorMatrixXf loaded;
   if (!detail::readSignatureField (path, detail::kGDMSignatureField, loaded, error))
     return false;
   if (!loaded.allFinite ())
@@ -142,7 +142,7 @@ loadDescriptor (const std::string &path, SignatureMatrix &descriptor, std::strin
 }
 
 bool
-saveSignature (const std::string &path, const SignatureMatrix &signature, std::string &error)
+saveSignature (const std::string &path, const RowMajorMatrixXf &signature, std::string &error)
 {
   return detail::writeSignatureField (path, detail::kGDMSignatureField, signature, error);
 }

@@ -51,7 +51,7 @@ loadSignatureSurface (const std::string &path, const SignatureOptions &options, 
 
 bool
 obtainSignature (const std::string &path, const SignatureOptions &options,
-                 SignatureMatrix &signature, SignatureSourceReport &report, std::string &error)
+                 RowMajorMatrixXf &signature, SignatureSourceReport &report, std::string &error)
 {
   report = SignatureSourceReport ();
   if (isSpectralSignatureFile (path))

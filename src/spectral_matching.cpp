@@ -46,7 +46,7 @@ computeSpectralDissimilarityMatrix (const std::vector<SpectralSignature> &signat
                                     const SpectralMatchingWeights &weights, int threads,
                                     Eigen::MatrixXd &dissimilarity, std::string &error)
 {
-  std::vector<SignatureMatrix> rows;
+  std::vector<RowMajorMatrixXf> rows;
   rows.reserve (signatures.size ());
   for (const auto &signature : signatures)
   {

@@ -45,7 +45,7 @@ class ShapeDNAMethod : public DescriptorDistanceMethod
 public:
   ShapeDNAMethod (std::string name, std::string title, const SpectralSignatureParameters &parameters, int count,
                   bool scale_invariant)
-  : DescriptorDistanceMethod ([] (const SignatureMatrix &a, const SignatureMatrix &b) {
+  : DescriptorDistanceMethod ([] (const RowMajorMatrixXf &a, const RowMajorMatrixXf &b) {
       return shapeDNADistance (a.row (0).transpose ().cast<double> (), b.row (0).transpose ().cast<double> ());
     }),
     name_ (std::move (name)), title_ (std::move (title)), parameters_ (parameters), count_ (count),
@@ -60,7 +60,7 @@ public:
            (scale_invariant_ ? " times_area" : " raw");
   }
   bool
-  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
   {
     LaplacianEigenpairs eigenpairs;
     if (!sharedEigenpairs (surface, parameters_, eigenpairs, error))
@@ -95,7 +95,7 @@ public:
   }
 
   bool
-  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
   {
     SignatureResult reference;
     LaplacianEigenpairs eigenpairs;
@@ -114,7 +114,7 @@ public:
   }
 
   bool
-  dissimilarityMatrix (const std::vector<SignatureMatrix> &descriptors, int threads,
+  dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads,
                        Eigen::MatrixXd &dissimilarity, std::string &error) const override
   {
     std::vector<SpectralSignature> signatures (descriptors.size ());

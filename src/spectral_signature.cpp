@@ -206,12 +206,12 @@ computeSpectralSignature (const pcl::PointCloud<pcl::PointNormal>::ConstPtr &poi
   return true;
 }
 
-SignatureMatrix
+RowMajorMatrixXf
 packSpectralSignature (const SpectralSignature &signature)
 {
   const Eigen::Index n = signature.rows.rows (), columns = signature.rows.cols ();
   const Eigen::Index eigenvalues = signature.spectrum.size (), spectrum_rows = spectrumRows (eigenvalues, columns);
-  SignatureMatrix packed = SignatureMatrix::Zero (n + spectrum_rows + 1, columns);
+  RowMajorMatrixXf packed = RowMajorMatrixXf::Zero (n + spectrum_rows + 1, columns);
   packed.topRows (n) = signature.rows;
   for (Eigen::Index k = 0; k < eigenvalues; ++k)
     packed (n + k / columns, k % columns) = static_cast<float> (signature.spectrum (k));
@@ -221,7 +221,7 @@ packSpectralSignature (const SpectralSignature &signature)
 }
 
 bool
-unpackSpectralSignature (const SignatureMatrix &packed, SpectralSignature &signature, std::string &error)
+unpackSpectralSignature (const RowMajorMatrixXf &packed, SpectralSignature &signature, std::string &error)
 {
   const Eigen::Index columns = packed.cols ();
   const auto refuse = [&error] {
@@ -268,7 +268,7 @@ loadSpectralSignature (const std::string &path, SpectralSignature &signature, st
             "a spectral one with pcl_isomatch_signature";
     return false;
   }
-  SignatureMatrix packed;
+  RowMajorMatrixXf packed;
   if (!detail::readSignatureField (path, detail::kSpectralSignatureField, packed, error))
     return false;
   if (!unpackSpectralSignature (packed, signature, error))

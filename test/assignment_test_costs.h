@@ -18,10 +18,10 @@
 
 namespace assignment_test
 {
-using pcl::isomatch::CostMatrix;
+using pcl::isomatch::RowMajorMatrixXf;
 
 inline double
-sumOfAssignment (const CostMatrix &cost, const std::vector<int> &row_to_column)
+sumOfAssignment (const RowMajorMatrixXf &cost, const std::vector<int> &row_to_column)
 {
   double sum = 0.;
   for (int i = 0; i < cost.rows (); ++i)
@@ -41,10 +41,10 @@ isPermutation (std::vector<int> assignment, int n)
   return true;
 }
 
-inline CostMatrix
+inline RowMajorMatrixXf
 randomCosts (int n, std::mt19937 &rng, const std::function<float (std::mt19937 &)> &draw)
 {
-  CostMatrix cost (n, n);
+  RowMajorMatrixXf cost (n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       cost (i, j) = draw (rng);
@@ -79,10 +79,10 @@ wideRange (std::mt19937 &rng)
 }
 
 /** χ² costs of random normalised 16-bin histograms, the matrices the pipeline produces. */
-inline CostMatrix
+inline RowMajorMatrixXf
 chiSquareCosts (int n, std::mt19937 &rng)
 {
-  pcl::isomatch::SignatureMatrix x (n, 16), y (n, 16);
+  pcl::isomatch::RowMajorMatrixXf x (n, 16), y (n, 16);
   for (int i = 0; i < n; ++i)
   {
     for (int k = 0; k < 16; ++k)
@@ -100,7 +100,7 @@ chiSquareCosts (int n, std::mt19937 &rng)
   * histogram of each point's distances to the others (Euclidean here, normalised by the largest)
   * in 16 bins, as counts / (N − 1). Such rows share values and their χ² matrices have the hubs
   * and near-ties that make assignment hard. */
-inline pcl::isomatch::SignatureMatrix
+inline pcl::isomatch::RowMajorMatrixXf
 ellipsoidSignature (int n, float b, float c, std::mt19937 &rng)
 {
   std::normal_distribution<float> normal;
@@ -117,7 +117,7 @@ ellipsoidSignature (int n, float b, float c, std::mt19937 &rng)
       distance (i, j) =
           (points[static_cast<std::size_t> (i)] - points[static_cast<std::size_t> (j)]).norm ();
   distance /= distance.maxCoeff ();
-  pcl::isomatch::SignatureMatrix signature = pcl::isomatch::SignatureMatrix::Zero (n, 16);
+  pcl::isomatch::RowMajorMatrixXf signature = pcl::isomatch::RowMajorMatrixXf::Zero (n, 16);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       if (j != i)
@@ -127,7 +127,7 @@ ellipsoidSignature (int n, float b, float c, std::mt19937 &rng)
 
 /** Solves, checks the outputs are a permutation and the reported total, returns the total. */
 inline double
-solveAndCheck (const CostMatrix &cost, std::vector<int> &assignment)
+solveAndCheck (const RowMajorMatrixXf &cost, std::vector<int> &assignment)
 {
   double total = std::numeric_limits<double>::quiet_NaN ();
   std::string error;

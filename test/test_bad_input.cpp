@@ -67,10 +67,10 @@ protected:
   }
 
   // The signature of a file through the apps' path, or an empty matrix and the error.
-  pcl::isomatch::SignatureMatrix
+  pcl::isomatch::RowMajorMatrixXf
   signatureOf (const std::string &file, std::string &error) const
   {
-    pcl::isomatch::SignatureMatrix signature;
+    pcl::isomatch::RowMajorMatrixXf signature;
     pcl::isomatch::SignatureSourceReport report;
     error.clear ();
     if (!pcl::isomatch::obtainSignature (file, options_, signature, report, error))
@@ -310,7 +310,7 @@ TEST_F (BadInput, EmptyFilesOfEveryFormatAreNamed)
     std::string error;
     EXPECT_EQ (signatureOf (file, error).size (), 0) << name;
     expectRefusal (error, file, "the file is empty");
-    pcl::isomatch::SignatureMatrix loaded;
+    pcl::isomatch::RowMajorMatrixXf loaded;
     EXPECT_FALSE (pcl::isomatch::loadSignature (file, loaded, error)) << name;
     expectRefusal (error, file, "the file is empty");
   }
@@ -471,7 +471,7 @@ TEST_F (BadInput, PcdHeadersPclWouldMisreadAreRefused)
 
 TEST_F (BadInput, SignatureFilesThatAreNotSignaturesAreNamed)
 {
-  pcl::isomatch::SignatureMatrix good (4, 3);
+  pcl::isomatch::RowMajorMatrixXf good (4, 3);
   good << 0.5f, 0.5f, 0.f, 0.f, 1.f, 0.f, 0.25f, 0.25f, 0.5f, 1.f, 0.f, 0.f;
   std::string error;
   const std::string saved = path ("good.pcd");
@@ -498,7 +498,7 @@ TEST_F (BadInput, SignatureFilesThatAreNotSignaturesAreNamed)
   for (const auto &c : cases)
   {
     const std::string file = c.content.empty () ? path (c.name) : writeFile (folder_ / c.name, c.content);
-    pcl::isomatch::SignatureMatrix loaded;
+    pcl::isomatch::RowMajorMatrixXf loaded;
     EXPECT_FALSE (pcl::isomatch::loadSignature (file, loaded, error)) << c.name;
     expectRefusal (error, file, c.expected);
     EXPECT_EQ (loaded.size (), 0) << c.name;
@@ -531,7 +531,7 @@ TEST_F (BadInput, PathsThatAreNoRegularFilesAreNamed)
     std::string error;
     EXPECT_EQ (signatureOf (c.file, error).size (), 0) << c.file;
     expectRefusal (error, c.file, c.expected);
-    pcl::isomatch::SignatureMatrix loaded;
+    pcl::isomatch::RowMajorMatrixXf loaded;
     EXPECT_FALSE (pcl::isomatch::loadSignature (c.file, loaded, error)) << c.file;
     expectRefusal (error, c.file, c.expected);
   }
@@ -539,7 +539,7 @@ TEST_F (BadInput, PathsThatAreNoRegularFilesAreNamed)
 
 TEST_F (BadInput, OutputsIntoReadOnlyPlacesFailAndLeaveNoFile)
 {
-  pcl::isomatch::SignatureMatrix signature = pcl::isomatch::SignatureMatrix::Constant (2, 2, 0.5f);
+  pcl::isomatch::RowMajorMatrixXf signature = pcl::isomatch::RowMajorMatrixXf::Constant (2, 2, 0.5f);
   std::string error;
   // Where nobody may create files: procfs refuses even root.
   const std::string in_proc = "/proc/self/signature.pcd";

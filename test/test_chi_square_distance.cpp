@@ -14,18 +14,18 @@
 
 using pcl::isomatch::chiSquareCostMatrix;
 using pcl::isomatch::chiSquareDistance;
-using pcl::isomatch::CostMatrix;
-using pcl::isomatch::SignatureMatrix;
+using pcl::isomatch::RowMajorMatrixXf;
+using pcl::isomatch::RowMajorMatrixXf;
 
 namespace
 {
 /** Random normalised histograms; about a third of the bins are empty, so that bin pairs with
   * a[k] + b[k] = 0 occur in the cost matrix too. */
-SignatureMatrix
+RowMajorMatrixXf
 randomHistograms (int rows, int bins, std::mt19937 &rng)
 {
   std::uniform_real_distribution<float> value (0.f, 1.f);
-  SignatureMatrix histograms (rows, bins);
+  RowMajorMatrixXf histograms (rows, bins);
   for (int i = 0; i < rows; ++i)
   {
     for (int k = 0; k < bins; ++k)
@@ -39,11 +39,11 @@ randomHistograms (int rows, int bins, std::mt19937 &rng)
 
 /** Histograms of counts, as the pipeline makes them: count / (rows − 1) with few distinct
   * values per bin, many of them 0, so that rows share values bin by bin. */
-SignatureMatrix
+RowMajorMatrixXf
 countHistograms (int rows, int bins, std::mt19937 &rng)
 {
   std::uniform_int_distribution<int> count (0, 9);
-  SignatureMatrix histograms (rows, bins);
+  RowMajorMatrixXf histograms (rows, bins);
   for (int i = 0; i < rows; ++i)
     for (int k = 0; k < bins; ++k)
       histograms (i, k) = static_cast<float> (std::max (0, count (rng) - 3)) / 255.f;
@@ -81,7 +81,7 @@ TEST (ChiSquareDistance, ZeroOnEqualHistogramsAndSymmetric)
   std::mt19937 rng (7);
   for (const int bins : {1, 8, 16, 33, 64})
   {
-    const SignatureMatrix h = randomHistograms (50, bins, rng);
+    const RowMajorMatrixXf h = randomHistograms (50, bins, rng);
     for (int i = 0; i < h.rows (); ++i)
     {
       EXPECT_EQ (chiSquareDistance (h.row (i).data (), h.row (i).data (), bins), 0.f);
@@ -105,7 +105,7 @@ TEST (ChiSquareDistance, MatchesDoublePrecisionReferenceWithinBounds)
   std::mt19937 rng (11);
   for (const int bins : {8, 16, 64})
   {
-    const SignatureMatrix h = randomHistograms (40, bins, rng);
+    const RowMajorMatrixXf h = randomHistograms (40, bins, rng);
     for (int i = 0; i < h.rows (); ++i)
       for (int j = 0; j < h.rows (); ++j)
       {
@@ -127,9 +127,9 @@ TEST (ChiSquareCostMatrix, EqualsScalarFunctionBitForBit)
     for (const auto &size : {std::pair<int, int> (1, 1), std::pair<int, int> (37, 53),
                              std::pair<int, int> (64, 64), std::pair<int, int> (5, 130)})
     {
-      const SignatureMatrix x = randomHistograms (size.first, bins, rng);
-      const SignatureMatrix y = randomHistograms (size.second, bins, rng);
-      const CostMatrix cost = chiSquareCostMatrix (x, y);
+      const RowMajorMatrixXf x = randomHistograms (size.first, bins, rng);
+      const RowMajorMatrixXf y = randomHistograms (size.second, bins, rng);
+      const RowMajorMatrixXf cost = chiSquareCostMatrix (x, y);
       ASSERT_EQ (cost.rows (), x.rows ());
       ASSERT_EQ (cost.cols (), y.rows ());
       for (int i = 0; i < x.rows (); ++i)
@@ -144,7 +144,7 @@ TEST (ChiSquareCostMatrix, OneMatrixReusedForPairsOfEveryShapeKeepsTheBits)
   // The matrix and the per-thread working memory carry over from pair to pair, larger and
   // smaller ones in turn, with count histograms (many groups) and continuous ones alternating.
   std::mt19937 rng (21);
-  CostMatrix cost;
+  RowMajorMatrixXf cost;
   int pair = 0;
   // Equal shapes in a row keep the matrix's storage, filled with NaN in between so that an entry
   // left unwritten shows; 64 × 37 has a column tail past the vector width.
@@ -153,8 +153,10 @@ TEST (ChiSquareCostMatrix, OneMatrixReusedForPairsOfEveryShapeKeepsTheBits)
                            std::pair<int, int> (64, 64)})
   {
     const bool counts = pair++ % 2 == 0;
-    const SignatureMatrix x = counts ? countHistograms (size.first, 16, rng) : randomHistograms (size.first, 16, rng);
-    const SignatureMatrix y = counts ? countHistograms (size.second, 16, rng) : randomHistograms (size.second, 16, rng);
+    const RowMajorMatrixXf x =
+        counts ? countHistograms (size.first, 16, rng) : randomHistograms (size.first, 16, rng);
+    const RowMajorMatrixXf y =
+        counts ? countHistograms (size.second, 16, rng) : randomHistograms (size.second, 16, rng);
     cost.fill (std::numeric_limits<float>::quiet_NaN ());
     chiSquareCostMatrix (x, y, cost);
     ASSERT_EQ (cost.rows (), x.rows ());
@@ -169,7 +171,7 @@ TEST (ChiSquareCostMatrix, OneMatrixReusedForPairsOfEveryShapeKeepsTheBits)
 TEST (ChiSquareCostMatrix, GroupsHoldTheRowsOfEqualValueInABin)
 {
   std::mt19937 rng (9);
-  const SignatureMatrix x = countHistograms (100, 16, rng);
+  const RowMajorMatrixXf x = countHistograms (100, 16, rng);
   pcl::isomatch::detail::BinGroups groups;
   pcl::isomatch::detail::groupByBinValue (x.data (), 100, 16, groups);
   ASSERT_EQ (groups.row_group.size (), 1600u);
@@ -206,9 +208,9 @@ TEST_P (ChiSquareCostMatrixKernel, EqualsScalarFunction)
                              std::pair<int, int> (64, 64), std::pair<int, int> (100, 37)})
       for (const bool counts : {true, false})
       {
-        const SignatureMatrix x = counts ? countHistograms (size.first, bins, rng)
+        const RowMajorMatrixXf x = counts ? countHistograms (size.first, bins, rng)
                                          : randomHistograms (size.first, bins, rng);
-        const SignatureMatrix y = counts ? countHistograms (size.second, bins, rng)
+        const RowMajorMatrixXf y = counts ? countHistograms (size.second, bins, rng)
                                          : randomHistograms (size.second, bins, rng);
         BinGroups groups;
         groupByBinValue (x.data (), size.first, bins, groups);
@@ -216,7 +218,7 @@ TEST_P (ChiSquareCostMatrixKernel, EqualsScalarFunction)
         for (int j = 0; j < size.second; ++j)
           for (int k = 0; k < bins; ++k)
             y_by_bin[static_cast<std::size_t> (k * size.second + j)] = y (j, k);
-        CostMatrix cost (size.first, size.second);
+        RowMajorMatrixXf cost (size.first, size.second);
         std::vector<float> terms;
         chiSquareKernels (set).cost_matrix (groups, y_by_bin.data (), size.second, cost.data (), terms);
         for (int i = 0; i < size.first; ++i)
@@ -228,10 +230,10 @@ TEST_P (ChiSquareCostMatrixKernel, EqualsScalarFunction)
 
 TEST (ChiSquareCostMatrix, EmptySignatureGivesEmptyMatrix)
 {
-  const SignatureMatrix x (0, 16);
+  const RowMajorMatrixXf x (0, 16);
   std::mt19937 rng (5);
-  const SignatureMatrix y = randomHistograms (4, 16, rng);
-  const CostMatrix cost = chiSquareCostMatrix (x, y);
+  const RowMajorMatrixXf y = randomHistograms (4, 16, rng);
+  const RowMajorMatrixXf cost = chiSquareCostMatrix (x, y);
   EXPECT_EQ (cost.rows (), 0);
   EXPECT_EQ (cost.cols (), 4);
 }

@@ -37,7 +37,7 @@ squareCollection (const std::filesystem::path &folder, double side)
 }
 
 bool
-sameBits (const pcl::isomatch::SignatureMatrix &a, const pcl::isomatch::SignatureMatrix &b)
+sameBits (const pcl::isomatch::RowMajorMatrixXf &a, const pcl::isomatch::RowMajorMatrixXf &b)
 {
   return a.rows () == b.rows () && a.cols () == b.cols () &&
          std::memcmp (a.data (), b.data (), sizeof (float) * static_cast<std::size_t> (a.size ())) == 0;
@@ -68,7 +68,7 @@ TEST (DescribeCollection, MethodsBuiltOnOneSignatureComputeItOnce)
     ASSERT_TRUE (first && second);
     pcl::isomatch::ShapeSurface shared = alone;
     shared.computed = std::make_shared<pcl::isomatch::ComputedSignatures> ();
-    pcl::isomatch::SignatureMatrix first_descriptor, from_record, own, from_altered_record;
+    pcl::isomatch::RowMajorMatrixXf first_descriptor, from_record, own, from_altered_record;
     std::string error;
     ASSERT_TRUE (first->describe (shared, first_descriptor, error)) << first_name << ": " << error;
     ASSERT_TRUE (second->describe (shared, from_record, error)) << second_name << ": " << error;

@@ -15,7 +15,7 @@
 #include <filesystem>
 #include <random>
 
-using pcl::isomatch::DepthImage;
+using pcl::isomatch::RowMajorMatrixXf;
 
 namespace
 {
@@ -66,10 +66,10 @@ pixelCentre (int i, int n)
   return (static_cast<float> (i) + 0.5f) * 2.f / static_cast<float> (n) - 1.f;
 }
 
-pcl::isomatch::SignatureMatrix
+pcl::isomatch::RowMajorMatrixXf
 describe (const pcl::PointCloud<pcl::PointNormal> &cloud, pcl::isomatch::DepthImages *images = nullptr)
 {
-  pcl::isomatch::SignatureMatrix descriptor;
+  pcl::isomatch::RowMajorMatrixXf descriptor;
   std::string error;
   EXPECT_TRUE (pcl::isomatch::computeDepthImageDescriptor (cloud, {}, descriptor, error, images)) << error;
   return descriptor;
@@ -81,7 +81,7 @@ TEST (DepthImageDescriptor, FourierMagnitudesMatchEigensFFT)
   // A non-square image, so rows and columns cannot be confused.
   std::mt19937 generator (3);
   const int height = 20, width = 28, k = 4;
-  DepthImage image (height, width);
+  RowMajorMatrixXf image (height, width);
   for (Eigen::Index i = 0; i < image.size (); ++i)
     image.data ()[i] = sampled_surfaces::uniform (generator);
   // The full 2-D DFT with Eigen's FFT (kissfft): rows, then columns.
@@ -116,7 +116,7 @@ TEST (DepthImageDescriptor, FourierMagnitudesMatchEigensFFT)
 TEST (DepthImageDescriptor, FourierMagnitudesIgnoreCyclicShifts)
 {
   std::mt19937 generator (5);
-  DepthImage image (32, 32), shifted (32, 32);
+  RowMajorMatrixXf image (32, 32), shifted (32, 32);
   for (Eigen::Index i = 0; i < image.size (); ++i)
     image.data ()[i] = sampled_surfaces::uniform (generator);
   for (int r = 0; r < 32; ++r)
@@ -175,7 +175,8 @@ TEST (DepthImageDescriptor, BoxImagesAreItsFacesAtTheirDepths)
   describe (*sampleBox (60000, 1.f, 0.5f, 0.25f, 9), &images);
   const int n = 256;
   const float margin = 0.04f;
-  const auto check = [&] (const DepthImage &image, float column_half, float row_half, float depth, const char *view) {
+  const auto check = [&] (const RowMajorMatrixXf &image, float column_half, float row_half, float depth,
+                          const char *view) {
     int wrong_face = 0, outside_marks = 0;
     for (int r = 0; r < n; ++r)
       for (int c = 0; c < n; ++c)
@@ -221,7 +222,7 @@ TEST (DepthImageDescriptor, IgnoresRotationTranslationAndScaleButNotShape)
 
 TEST (DepthImageDescriptor, RefusesTooFewPointsAndBadSettings)
 {
-  pcl::isomatch::SignatureMatrix descriptor;
+  pcl::isomatch::RowMajorMatrixXf descriptor;
   std::string error;
   pcl::PointCloud<pcl::PointNormal> two;
   two.push_back (sampled_surfaces::surfel (0, 0, 0, 0, 0, 1));
@@ -247,7 +248,7 @@ TEST (DepthImageDescriptor, DepthMethodIsRegisteredAndSavesPictures)
   const auto method = pcl::isomatch::makeRetrievalMethod ("depth", {}, error);
   ASSERT_NE (method, nullptr) << error;
   EXPECT_EQ (method->getTitle (), "Depth-images");
-  pcl::isomatch::SignatureMatrix descriptor;
+  pcl::isomatch::RowMajorMatrixXf descriptor;
   const pcl::isomatch::ShapeSurface sphere{sampled_surfaces::sampleSphere (5000, 2), 0.0, nullptr, nullptr, nullptr};
   ASSERT_TRUE (method->describe (sphere, descriptor, error)) << error;
   EXPECT_EQ (descriptor.rows (), 6);

@@ -13,16 +13,16 @@
 #include <vector>
 
 using pcl::isomatch::computeDissimilarityMatrix;
-using pcl::isomatch::SignatureMatrix;
+using pcl::isomatch::RowMajorMatrixXf;
 
 namespace
 {
 /** Histograms of counts like the pipeline's: count / (N − 1) in each of B bins, rows summing
   * to 1, so that the χ² matrix has the pipeline's ties and shared values. */
-SignatureMatrix
+RowMajorMatrixXf
 countSignature (int rows, int bins, std::mt19937 &rng)
 {
-  SignatureMatrix signature = SignatureMatrix::Zero (rows, bins);
+  RowMajorMatrixXf signature = RowMajorMatrixXf::Zero (rows, bins);
   std::uniform_int_distribution<int> bin (0, bins - 1);
   for (int i = 0; i < rows; ++i)
     for (int count = 0; count < rows - 1; ++count)
@@ -30,11 +30,11 @@ countSignature (int rows, int bins, std::mt19937 &rng)
   return signature;
 }
 
-std::vector<SignatureMatrix>
+std::vector<RowMajorMatrixXf>
 countSignatures (int count, int rows, int bins, unsigned seed)
 {
   std::mt19937 rng (seed);
-  std::vector<SignatureMatrix> signatures;
+  std::vector<RowMajorMatrixXf> signatures;
   for (int s = 0; s < count; ++s)
     signatures.push_back (countSignature (rows, bins, rng));
   return signatures;
@@ -43,7 +43,7 @@ countSignatures (int count, int rows, int bins, unsigned seed)
 
 TEST (DissimilarityMatrix, SameBitsForAnyThreadCount)
 {
-  const std::vector<SignatureMatrix> signatures = countSignatures (9, 64, 16, 1);
+  const std::vector<RowMajorMatrixXf> signatures = countSignatures (9, 64, 16, 1);
   Eigen::MatrixXd one_thread;
   std::string error;
   ASSERT_TRUE (computeDissimilarityMatrix (signatures, 1, one_thread, error)) << error;
@@ -58,7 +58,7 @@ TEST (DissimilarityMatrix, SameBitsForAnyThreadCount)
 
 TEST (DissimilarityMatrix, EachEntryIsTheMatchOfItsPair)
 {
-  std::vector<SignatureMatrix> signatures = countSignatures (6, 48, 16, 2);
+  std::vector<RowMajorMatrixXf> signatures = countSignatures (6, 48, 16, 2);
   // A copy with its rows reversed: the same histograms, so δh = 0 to it.
   signatures.push_back (signatures[0].colwise ().reverse ());
   Eigen::MatrixXd dissimilarity;
@@ -89,7 +89,7 @@ TEST (DissimilarityMatrix, EachEntryIsTheMatchOfItsPair)
 
 TEST (DissimilarityMatrix, RejectsSignaturesOfDifferentSize)
 {
-  std::vector<SignatureMatrix> signatures = countSignatures (3, 32, 16, 3);
+  std::vector<RowMajorMatrixXf> signatures = countSignatures (3, 32, 16, 3);
   signatures.push_back (countSignatures (1, 32, 8, 4)[0]);
   Eigen::MatrixXd dissimilarity;
   std::string error;
@@ -111,7 +111,7 @@ TEST (DissimilarityMatrix, EmptyAndSingleCollections)
 
 TEST (DissimilarityMatrix, SavedCsvReadsBackExactly)
 {
-  const std::vector<SignatureMatrix> signatures = countSignatures (4, 32, 16, 6);
+  const std::vector<RowMajorMatrixXf> signatures = countSignatures (4, 32, 16, 6);
   Eigen::MatrixXd dissimilarity;
   std::string error;
   ASSERT_TRUE (computeDissimilarityMatrix (signatures, 2, dissimilarity, error)) << error;

@@ -61,7 +61,7 @@ signatureOf (const Cloud::ConstPtr &surface, const SignatureParameters &paramete
 
 /** The largest L1 distance between corresponding histograms. */
 float
-largestRowDifference (const SignatureMatrix &a, const SignatureMatrix &b)
+largestRowDifference (const RowMajorMatrixXf &a, const RowMajorMatrixXf &b)
 {
   return (a - b).cwiseAbs ().rowwise ().sum ().maxCoeff ();
 }
@@ -92,11 +92,11 @@ TEST (GDMHistograms, HandMadeHistograms)
          2.0f, 3.0f, 0.0f, 1.0f,
          4.0f, 2.0f, 1.0f, 0.0f;
   // 8 bins of width 0.5 over [0, 4]: 0.5 → bin 1, 1 → 2, 2 → 4, 3 → 6, and the maximum 4 → 7.
-  const SignatureMatrix h = computeGDMHistograms (gdm, 8);
+  const RowMajorMatrixXf h = computeGDMHistograms (gdm, 8);
   ASSERT_EQ (h.rows (), 4);
   ASSERT_EQ (h.cols (), 8);
   const float third = 1.f / 3.f;
-  SignatureMatrix expected = SignatureMatrix::Zero (4, 8);
+  RowMajorMatrixXf expected = RowMajorMatrixXf::Zero (4, 8);
   expected (0, 1) = expected (0, 4) = expected (0, 7) = third;
   expected (1, 1) = expected (1, 6) = expected (1, 4) = third;
   expected (2, 4) = expected (2, 6) = expected (2, 2) = third;
@@ -112,9 +112,9 @@ TEST (GDMHistograms, RangeSetsWhereTheBinsEnd)
          2.0f, 3.0f, 0.0f, 1.0f,
          4.0f, 2.0f, 1.0f, 0.0f;
   // 8 bins of width 0.25 over [0, 2]: 0.5 → bin 2, 1 → 4, and 2, 3, 4 (at or beyond 2) → 7.
-  const SignatureMatrix h = computeGDMHistograms (gdm, 8, 2.f);
+  const RowMajorMatrixXf h = computeGDMHistograms (gdm, 8, 2.f);
   const float third = 1.f / 3.f;
-  SignatureMatrix expected = SignatureMatrix::Zero (4, 8);
+  RowMajorMatrixXf expected = RowMajorMatrixXf::Zero (4, 8);
   expected (0, 2) = expected (1, 2) = third;
   expected (0, 7) = expected (1, 7) = expected (2, 7) = expected (3, 7) = 2.f * third;
   expected (2, 4) = expected (3, 4) = third;
@@ -131,11 +131,11 @@ TEST (GDMHistograms, RangeSetsWhereTheBinsEnd)
 TEST (GDMHistograms, SurfaceDistanceHistogramsCountTheFiniteEntries)
 {
   const float inf = std::numeric_limits<float>::infinity ();
-  DistanceRows rows (2, 6);
+  RowMajorMatrixXf rows (2, 6);
   rows << 0.f, 0.5f, 1.5f, 2.5f, 9.f, inf,
           1.f, 1.f, 1.f, 1.f, inf, inf;
   // 3 bins of width 1 over [0, 3]: 0, 0.5 → 0; 1.5, 1 → 1; 2.5 and 9 (beyond) → 2; inf is left out.
-  SignatureMatrix expected (2, 3);
+  RowMajorMatrixXf expected (2, 3);
   expected << 0.4f, 0.2f, 0.4f,
               0.f, 1.f, 0.f;
   EXPECT_TRUE (computeSurfaceDistanceHistograms (rows, 3, 3.f).isApprox (expected, 1e-6f));
@@ -146,7 +146,7 @@ TEST (GDMHistograms, SurfaceDistanceHistogramsCountTheFiniteEntries)
   EXPECT_EQ (computeSurfaceDistanceHistograms (rows, 0, 3.f).size (), 0);
   EXPECT_EQ (computeSurfaceDistanceHistograms (rows, 3, 0.f).size (), 0);
   EXPECT_EQ (computeSurfaceDistanceHistograms (rows, 3, 0.5f, true).size (), 0);  // row 1: nothing below 0.5
-  DistanceRows bad = rows;
+  RowMajorMatrixXf bad = rows;
   bad (1, 0) = -1.f;
   EXPECT_EQ (computeSurfaceDistanceHistograms (bad, 3, 3.f).size (), 0);
   bad (1, 0) = std::numeric_limits<float>::quiet_NaN ();
@@ -159,13 +159,13 @@ namespace
 {
 // Distance rows with entries on bin edges (multiples of 1/4 below 0.4), unreachable ones (+inf)
 // and the rest uniform in [0, 4).
-DistanceRows
+RowMajorMatrixXf
 randomDistanceRows (Eigen::Index rows, Eigen::Index columns, unsigned seed)
 {
   const float inf = std::numeric_limits<float>::infinity ();
   std::mt19937 rng (seed);
   std::uniform_real_distribution<float> value (0.f, 4.f);
-  DistanceRows distances (rows, columns);
+  RowMajorMatrixXf distances (rows, columns);
   for (Eigen::Index i = 0; i < distances.size (); ++i)
   {
     const float d = value (rng);
@@ -177,7 +177,7 @@ randomDistanceRows (Eigen::Index rows, Eigen::Index columns, unsigned seed)
 // The histogram of row i counted plainly: \a bins bins of width range / bins, the last one open
 // above, entries at or beyond \a limit left out.
 std::vector<float>
-plainHistogram (const DistanceRows &rows, Eigen::Index i, int bins, float range, float limit)
+plainHistogram (const RowMajorMatrixXf &rows, Eigen::Index i, int bins, float range, float limit)
 {
   std::vector<double> counts (bins, 0.);
   double entries = 0.;
@@ -201,12 +201,12 @@ plainHistogram (const DistanceRows &rows, Eigen::Index i, int bins, float range,
 // every thread count gives the histogram a plain count gives, bit for bit.
 TEST (GDMHistograms, SurfaceDistanceHistogramsEqualAPlainCountOnAnyThreadCount)
 {
-  const DistanceRows rows = randomDistanceRows (7, 1001, 3);
+  const RowMajorMatrixXf rows = randomDistanceRows (7, 1001, 3);
   const int bins = 5;
   const float range = 2.5f;
   for (const bool local : {false, true})
   {
-    SignatureMatrix expected (rows.rows (), bins);
+    RowMajorMatrixXf expected (rows.rows (), bins);
     for (Eigen::Index i = 0; i < rows.rows (); ++i)
     {
       const auto histogram = plainHistogram (rows, i, bins, range, local ? range : std::numeric_limits<float>::infinity ());
@@ -221,10 +221,10 @@ TEST (GDMHistograms, SurfaceDistanceHistogramsEqualAPlainCountOnAnyThreadCount)
 
 TEST (GDMHistograms, SurfaceAndLocalHistogramsInOnePassEqualPlainCounts)
 {
-  DistanceRows rows = randomDistanceRows (6, 999, 5);
+  RowMajorMatrixXf rows = randomDistanceRows (6, 999, 5);
   const int bins = 4, local_bins = 3;
   const float range = 2.5f, local_range = 0.75f;
-  SignatureMatrix expected (rows.rows (), bins + local_bins);
+  RowMajorMatrixXf expected (rows.rows (), bins + local_bins);
   for (Eigen::Index i = 0; i < rows.rows (); ++i)
   {
     const auto global = plainHistogram (rows, i, bins, range, std::numeric_limits<float>::infinity ());
@@ -251,13 +251,13 @@ TEST (GDMHistograms, SurfaceAndLocalHistogramsInOnePassEqualPlainCounts)
 TEST (GDMHistograms, CentralityClassesSplitTheDistanceBins)
 {
   const float inf = std::numeric_limits<float>::infinity ();
-  DistanceRows rows (2, 5);
+  RowMajorMatrixXf rows (2, 5);
   rows << 0.f, 1.f, 3.f, 5.f, inf,
           1.f, 0.f, 1.5f, 6.f, inf;
   // Centralities (column means) 0.5, 0.5, 2.25, 5.5: the cut between 2 classes is the one of
   // rank 2, 2.25, so the first two points are class 0 and the others class 1; the last column
   // is unreachable. 2 distance bins over [0, 4]: below 2 → bin 0, else bin 1. Column b·2 + c.
-  SignatureMatrix expected (2, 4);
+  RowMajorMatrixXf expected (2, 4);
   expected << 0.5f, 0.f, 0.f, 0.5f,
               0.5f, 0.25f, 0.f, 0.25f;
   EXPECT_TRUE (computeCentralityDistanceHistograms (rows, 2, 4.f, 2) == expected)
@@ -266,7 +266,7 @@ TEST (GDMHistograms, CentralityClassesSplitTheDistanceBins)
   EXPECT_TRUE (computeCentralityDistanceHistograms (rows, 2, 4.f, 1) == computeSurfaceDistanceHistograms (rows, 2, 4.f));
   EXPECT_EQ (computeCentralityDistanceHistograms (rows, 2, 4.f, 0).size (), 0);
   EXPECT_EQ (computeCentralityDistanceHistograms (rows, 2, 0.f, 2).size (), 0);
-  DistanceRows bad = rows;
+  RowMajorMatrixXf bad = rows;
   bad (0, 0) = -1.f;
   EXPECT_EQ (computeCentralityDistanceHistograms (bad, 2, 4.f, 2).size (), 0);
 }
@@ -290,7 +290,7 @@ TEST (GDMHistograms, NormalisedSpectrumOfClosedForms)
 
 TEST (GDMHistograms, AllZeroDistancesFillTheFirstBin)
 {
-  const SignatureMatrix h = computeGDMHistograms (Eigen::MatrixXf::Zero (3, 3), 4);
+  const RowMajorMatrixXf h = computeGDMHistograms (Eigen::MatrixXf::Zero (3, 3), 4);
   ASSERT_EQ (h.rows (), 3);
   EXPECT_TRUE (h.col (0).isOnes ());
   EXPECT_TRUE (h.rightCols (3).isZero ());
@@ -323,7 +323,7 @@ TEST (GDMHistogramSignature, OutputsNHistogramsOfBBinsSummingToOne)
   EXPECT_EQ (output.width, 40u);
   EXPECT_EQ (output.height, 1u);
   EXPECT_TRUE (output.is_dense);
-  const SignatureMatrix rows = toSignatureMatrix (output);
+  const RowMajorMatrixXf rows = toSignatureMatrix (output);
   EXPECT_EQ (rows.cols (), 32);
   for (Eigen::Index i = 0; i < rows.rows (); ++i)
     EXPECT_NEAR (rows.row (i).sum (), 1.f, 1e-5f) << "row " << i;
@@ -545,7 +545,7 @@ namespace
 {
 /** δh between two signatures. */
 double
-dissimilarity (const SignatureMatrix &x, const SignatureMatrix &y)
+dissimilarity (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y)
 {
   SignatureMatch match;
   std::string error;
@@ -687,7 +687,7 @@ TEST (SignaturePipeline, SurfaceVariantCountsTheDistancesToEveryPoint)
   fps.setNumberOfReferencePoints (48);
   std::vector<pcl::index_t> references;
   Eigen::MatrixXf gdm;
-  DistanceRows surface;
+  RowMajorMatrixXf surface;
   ASSERT_TRUE (fps.compute (references, gdm, surface));
   ASSERT_EQ (references, result.reference_indices);
   double sum = 0.0;

@@ -384,7 +384,7 @@ TEST (GeodesicFPS, FewPointsFollowTheRowOrderToo)
       fps.setSeed (7);
       std::vector<pcl::index_t> references;
       Eigen::MatrixXf gdm;
-      pcl::isomatch::DistanceRows surface;
+      pcl::isomatch::RowMajorMatrixXf surface;
       ASSERT_TRUE (fps.compute (references, gdm, surface));
       EXPECT_EQ (references, s.references) << n << " points";
       EXPECT_TRUE (sameBits (gdm, s.gdm)) << n << " points";
@@ -409,7 +409,7 @@ TEST (GeodesicFPS, GDMIsExactOnAGridForAnyThreadCount)
         fps.setNumberOfThreads (threads);
         std::vector<pcl::index_t> r;
         Eigen::MatrixXf gdm;
-        pcl::isomatch::DistanceRows surface;
+        pcl::isomatch::RowMajorMatrixXf surface;
         ASSERT_TRUE (with_surface_distances ? fps.compute (r, gdm, surface) : fps.compute (r, gdm));
         int wrong = 0;
         for (int i = 0; i < points; ++i)
@@ -508,7 +508,7 @@ TEST (GeodesicFPS, SurfaceDistancesAreFullRunsFromEachReferencePoint)
       fps.setNumberOfThreads (threads);
       std::vector<pcl::index_t> references;
       Eigen::MatrixXf gdm;
-      pcl::isomatch::DistanceRows surface;
+      pcl::isomatch::RowMajorMatrixXf surface;
       ASSERT_TRUE (fps.compute (references, gdm, surface));
       const Sample without = sample (surfaceGraph (), 30, method, 4, threads);
       EXPECT_EQ (references, without.references);

@@ -6,10 +6,10 @@
 
 namespace
 {
-pcl::isomatch::SignatureMatrix
+pcl::isomatch::RowMajorMatrixXf
 row (std::initializer_list<float> values)
 {
-  pcl::isomatch::SignatureMatrix m (1, static_cast<Eigen::Index> (values.size ()));
+  pcl::isomatch::RowMajorMatrixXf m (1, static_cast<Eigen::Index> (values.size ()));
   Eigen::Index k = 0;
   for (float v : values)
     m (0, k++) = v;

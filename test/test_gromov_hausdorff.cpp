@@ -10,13 +10,13 @@
 #include <numeric>
 #include <random>
 
-using pcl::isomatch::DistanceMatrix;
+using pcl::isomatch::RowMajorMatrixXf;
 using pcl::isomatch::PointCorrespondence;
 
 namespace
 {
 // The Euclidean distances of n random points of the unit cube of R^dimensions: a metric space.
-DistanceMatrix
+RowMajorMatrixXf
 randomSpace (int n, int dimensions, std::mt19937 &generator)
 {
   std::vector<Eigen::VectorXd> points;
@@ -27,7 +27,7 @@ randomSpace (int n, int dimensions, std::mt19937 &generator)
       p (d) = sampled_surfaces::uniform (generator);
     points.push_back (p);
   }
-  DistanceMatrix m (n, n);
+  RowMajorMatrixXf m (n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
       m (i, j) = static_cast<float> ((points[i] - points[j]).norm ());
@@ -35,10 +35,10 @@ randomSpace (int n, int dimensions, std::mt19937 &generator)
 }
 
 // Y (π (i), π (j)) = X (i, j): the same space with its points renumbered.
-DistanceMatrix
-permuted (const DistanceMatrix &x, const std::vector<int> &pi)
+RowMajorMatrixXf
+permuted (const RowMajorMatrixXf &x, const std::vector<int> &pi)
 {
-  DistanceMatrix y (x.rows (), x.cols ());
+  RowMajorMatrixXf y (x.rows (), x.cols ());
   for (int i = 0; i < x.rows (); ++i)
     for (int j = 0; j < x.cols (); ++j)
       y (pi[i], pi[j]) = x (i, j);
@@ -47,7 +47,7 @@ permuted (const DistanceMatrix &x, const std::vector<int> &pi)
 
 // The distortion of a relation, written independently of the library.
 double
-bruteDistortion (const DistanceMatrix &x, const DistanceMatrix &y, const PointCorrespondence &r)
+bruteDistortion (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y, const PointCorrespondence &r)
 {
   double worst = 0;
   for (std::size_t a = 0; a < r.size (); ++a)
@@ -61,7 +61,7 @@ bruteDistortion (const DistanceMatrix &x, const DistanceMatrix &y, const PointCo
 // g: Y → X, and distortion grows with the relation, so d_GH = ½ min over (f, g) of the distortion
 // of graph f ∪ graph g⁻¹ (Kalton & Ostrovskii).
 double
-bruteForceGromovHausdorff (const DistanceMatrix &x, const DistanceMatrix &y)
+bruteForceGromovHausdorff (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y)
 {
   const int nx = static_cast<int> (x.rows ()), ny = static_cast<int> (y.rows ());
   const auto power = [] (int base, int exponent) { int p = 1; while (exponent-- > 0) p *= base; return p; };
@@ -81,7 +81,7 @@ bruteForceGromovHausdorff (const DistanceMatrix &x, const DistanceMatrix &y)
 
 // ½ min over all bijections π of max |X (i, j) − Y (π i, π j)|, an upper bound of d_GH.
 double
-brutePermutationDistance (const DistanceMatrix &x, const DistanceMatrix &y)
+brutePermutationDistance (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y)
 {
   std::vector<int> pi (static_cast<std::size_t> (x.rows ()));
   std::iota (pi.begin (), pi.end (), 0);
@@ -110,7 +110,7 @@ randomPermutation (int n, std::mt19937 &generator)
 TEST (GromovHausdorff, TwoPointSpacesHaveTheClosedForm)
 {
   // d_GH ({0, a}, {0, b}) = |a − b| / 2.
-  DistanceMatrix x (2, 2), y (2, 2);
+  RowMajorMatrixXf x (2, 2), y (2, 2);
   x << 0, 3, 3, 0;
   y << 0, 1.5, 1.5, 0;
   EXPECT_DOUBLE_EQ (pcl::isomatch::gromovHausdorffUpperBound (x, y), 0.75);
@@ -121,8 +121,8 @@ TEST (GromovHausdorff, TwoPointSpacesHaveTheClosedForm)
 TEST (GromovHausdorff, OnePointIsHalfTheDiameterAway)
 {
   std::mt19937 generator (5);
-  const DistanceMatrix y = randomSpace (9, 3, generator);
-  const DistanceMatrix point = DistanceMatrix::Zero (1, 1);
+  const RowMajorMatrixXf y = randomSpace (9, 3, generator);
+  const RowMajorMatrixXf point = RowMajorMatrixXf::Zero (1, 1);
   const double half_diameter = 0.5 * y.maxCoeff ();
   EXPECT_NEAR (pcl::isomatch::gromovHausdorffUpperBound (point, y), half_diameter, 1e-7);
   EXPECT_NEAR (pcl::isomatch::gromovHausdorffUpperBound (y, point), half_diameter, 1e-7);
@@ -136,7 +136,7 @@ TEST (GromovHausdorff, BoundsBracketTheBruteForceDistance)
   for (const auto &[nx, ny] : std::vector<std::pair<int, int>>{{2, 3}, {3, 3}, {2, 4}, {3, 4}, {4, 4}})
     for (int trial = 0; trial < 12; ++trial, ++cases)
     {
-      const DistanceMatrix x = randomSpace (nx, 2, generator), y = randomSpace (ny, 3, generator);
+      const RowMajorMatrixXf x = randomSpace (nx, 2, generator), y = randomSpace (ny, 3, generator);
       const double exact = bruteForceGromovHausdorff (x, y);
       PointCorrespondence r;
       const double upper = pcl::isomatch::gromovHausdorffUpperBound (x, y, &r);
@@ -162,7 +162,7 @@ TEST (GromovHausdorff, LowerBoundStaysBelowTheBestPermutationUpToSevenPoints)
   for (int n = 5; n <= 7; ++n)
     for (int trial = 0; trial < 4; ++trial)
     {
-      const DistanceMatrix x = randomSpace (n, 3, generator), y = randomSpace (n, 3, generator);
+      const RowMajorMatrixXf x = randomSpace (n, 3, generator), y = randomSpace (n, 3, generator);
       PointCorrespondence r;
       const double upper = pcl::isomatch::gromovHausdorffUpperBound (x, y, &r);
       const double lower = pcl::isomatch::gromovHausdorffLowerBound (x, y);
@@ -179,9 +179,9 @@ TEST (GromovHausdorff, PermutedCopiesAreAtDistanceZero)
   std::mt19937 generator (17);
   for (int n : {7, 128})
   {
-    const DistanceMatrix x = randomSpace (n, 3, generator);
+    const RowMajorMatrixXf x = randomSpace (n, 3, generator);
     const std::vector<int> pi = randomPermutation (n, generator);
-    const DistanceMatrix y = permuted (x, pi);
+    const RowMajorMatrixXf y = permuted (x, pi);
     PointCorrespondence r;
     EXPECT_EQ (pcl::isomatch::gromovHausdorffUpperBound (x, y, &r), 0.0) << n;
     EXPECT_EQ (pcl::isomatch::gromovHausdorffLowerBound (x, y), 0.0) << n;
@@ -202,8 +202,8 @@ TEST (GromovHausdorff, FindsTheNearIsometryOfAPerturbedCopy)
   std::mt19937 generator (19);
   const int n = 64;
   const float epsilon = 1e-3f;
-  const DistanceMatrix x = randomSpace (n, 3, generator);
-  DistanceMatrix y = permuted (x, randomPermutation (n, generator));
+  const RowMajorMatrixXf x = randomSpace (n, 3, generator);
+  RowMajorMatrixXf y = permuted (x, randomPermutation (n, generator));
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
       y (i, j) = y (j, i) = y (i, j) + epsilon * (2.f * sampled_surfaces::uniform (generator) - 1.f);
@@ -215,7 +215,7 @@ TEST (GromovHausdorff, IsSymmetricDeterministicAndScalesWithTheSpaces)
   std::mt19937 generator (23);
   for (int trial = 0; trial < 5; ++trial)
   {
-    const DistanceMatrix x = randomSpace (20 + trial, 3, generator), y = randomSpace (30, 2, generator);
+    const RowMajorMatrixXf x = randomSpace (20 + trial, 3, generator), y = randomSpace (30, 2, generator);
     const double xy = pcl::isomatch::gromovHausdorffUpperBound (x, y);
     EXPECT_EQ (xy, pcl::isomatch::gromovHausdorffUpperBound (y, x));
     EXPECT_EQ (xy, pcl::isomatch::gromovHausdorffUpperBound (x, y));
@@ -232,7 +232,7 @@ TEST (GromovHausdorff, Memoli05MethodMatrixIsSymmetricAndIndependentOfThreads)
   ASSERT_NE (method, nullptr) << error;
   EXPECT_EQ (method->getTitle (), "Memoli05");
   std::mt19937 generator (29);
-  std::vector<pcl::isomatch::SignatureMatrix> descriptors;
+  std::vector<pcl::isomatch::RowMajorMatrixXf> descriptors;
   for (int s = 0; s < 9; ++s)
     descriptors.push_back (randomSpace (40, 3, generator));
   descriptors.push_back (descriptors.front ());
@@ -251,7 +251,7 @@ TEST (GromovHausdorff, Memoli05DescribesAShapeByItsDiameterNormalisedGDM)
   std::string error;
   const auto method = pcl::isomatch::makeRetrievalMethod ("memoli05", {}, error);
   ASSERT_NE (method, nullptr) << error;
-  pcl::isomatch::SignatureMatrix descriptor;
+  pcl::isomatch::RowMajorMatrixXf descriptor;
   const pcl::isomatch::ShapeSurface sphere{sampled_surfaces::sampleSphere (4000, 3), 0.0, nullptr, nullptr, nullptr};
   ASSERT_TRUE (method->describe (sphere, descriptor, error)) << error;
   ASSERT_EQ (descriptor.rows (), descriptor.cols ());

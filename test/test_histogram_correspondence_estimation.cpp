@@ -17,15 +17,15 @@ using pcl::isomatch::GDMHistogram;
 using pcl::isomatch::HistogramCorrespondenceEstimation;
 using pcl::isomatch::matchSignatures;
 using pcl::isomatch::SignatureMatch;
-using pcl::isomatch::SignatureMatrix;
+using pcl::isomatch::RowMajorMatrixXf;
 
 namespace
 {
-SignatureMatrix
+RowMajorMatrixXf
 randomSignature (int rows, int bins, std::mt19937 &rng)
 {
   std::uniform_real_distribution<float> value (0.f, 1.f);
-  SignatureMatrix signature (rows, bins);
+  RowMajorMatrixXf signature (rows, bins);
   for (int i = 0; i < rows; ++i)
   {
     for (int k = 0; k < bins; ++k)
@@ -38,7 +38,7 @@ randomSignature (int rows, int bins, std::mt19937 &rng)
 
 template <typename PointT>
 typename pcl::PointCloud<PointT>::Ptr
-toCloud (const SignatureMatrix &signature)
+toCloud (const RowMajorMatrixXf &signature)
 {
   typename pcl::PointCloud<PointT>::Ptr cloud (new pcl::PointCloud<PointT>);
   EXPECT_TRUE (pcl::isomatch::fromSignatureMatrix (signature, *cloud));
@@ -67,8 +67,8 @@ TEST (MatchSignatures, EqualsBruteForceOverAllBijections)
   std::mt19937 rng (4);
   for (int m = 0; m < 20; ++m)
   {
-    const SignatureMatrix x = randomSignature (6, 16, rng);
-    const SignatureMatrix y = randomSignature (6, 16, rng);
+    const RowMajorMatrixXf x = randomSignature (6, 16, rng);
+    const RowMajorMatrixXf y = randomSignature (6, 16, rng);
     SignatureMatch match;
     std::string error;
     ASSERT_TRUE (matchSignatures (x, y, match, error)) << error;
@@ -90,8 +90,8 @@ TEST (MatchSignatures, EqualsBruteForceOverAllBijections)
 TEST (MatchSignatures, ReportsCostsOfTheMatchedPairsAndTheirSum)
 {
   std::mt19937 rng (5);
-  const SignatureMatrix x = randomSignature (128, 16, rng);
-  const SignatureMatrix y = randomSignature (128, 16, rng);
+  const RowMajorMatrixXf x = randomSignature (128, 16, rng);
+  const RowMajorMatrixXf y = randomSignature (128, 16, rng);
   SignatureMatch match;
   std::string error;
   ASSERT_TRUE (matchSignatures (x, y, match, error)) << error;
@@ -129,13 +129,13 @@ TEST (MatchSignatures, RejectsSignaturesOfDifferentSize)
 TEST (MatchSignatures, RejectsEmptyAndInvalidSignatures)
 {
   std::mt19937 rng (8);
-  const SignatureMatrix good = randomSignature (8, 16, rng);
-  SignatureMatrix negative = good, not_a_number = good;
+  const RowMajorMatrixXf good = randomSignature (8, 16, rng);
+  RowMajorMatrixXf negative = good, not_a_number = good;
   negative (3, 4) = -0.1f;
   not_a_number (0, 0) = std::numeric_limits<float>::quiet_NaN ();
   SignatureMatch match;
   std::string error;
-  EXPECT_FALSE (matchSignatures (SignatureMatrix (0, 16), SignatureMatrix (0, 16), match, error));
+  EXPECT_FALSE (matchSignatures (RowMajorMatrixXf (0, 16), RowMajorMatrixXf (0, 16), match, error));
   EXPECT_NE (error.find ("empty"), std::string::npos) << error;
   EXPECT_FALSE (matchSignatures (good, negative, match, error));
   EXPECT_NE (error.find ("negative"), std::string::npos) << error;
@@ -161,12 +161,12 @@ TYPED_TEST_SUITE (HistogramCorrespondenceEstimationTest, RegisteredHistograms);
 TYPED_TEST (HistogramCorrespondenceEstimationTest, PermutedCopyMatchesBackWithZeroDissimilarity)
 {
   constexpr int n = 100;
-  const SignatureMatrix source = randomSignature (n, this->kBins, this->rng_);
+  const RowMajorMatrixXf source = randomSignature (n, this->kBins, this->rng_);
   // target row k is source row q[k], so source row i must match target row q⁻¹(i).
   std::vector<int> q (n);
   std::iota (q.begin (), q.end (), 0);
   std::shuffle (q.begin (), q.end (), this->rng_);
-  SignatureMatrix target (n, this->kBins);
+  RowMajorMatrixXf target (n, this->kBins);
   for (int k = 0; k < n; ++k)
     target.row (k) = source.row (q[k]);
 

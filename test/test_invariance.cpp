@@ -66,7 +66,7 @@ variants ()
   return all;
 }
 
-pcl::isomatch::SignatureMatrix
+pcl::isomatch::RowMajorMatrixXf
 signatureOf (const Cloud::ConstPtr &cloud, const std::string &variant)
 {
   pcl::isomatch::SignatureParameters parameters = variants ().at (variant);
@@ -78,7 +78,7 @@ signatureOf (const Cloud::ConstPtr &cloud, const std::string &variant)
 }
 
 double
-dissimilarity (const pcl::isomatch::SignatureMatrix &x, const pcl::isomatch::SignatureMatrix &y)
+dissimilarity (const pcl::isomatch::RowMajorMatrixXf &x, const pcl::isomatch::RowMajorMatrixXf &y)
 {
   pcl::isomatch::SignatureMatch match;
   std::string error;
@@ -89,7 +89,7 @@ dissimilarity (const pcl::isomatch::SignatureMatrix &x, const pcl::isomatch::Sig
 // The smallest dissimilarity from the flat sheet to any shape of another class: the scale against
 // which "≈ 0" and "far below" are judged.
 double
-nearestOtherClass (const pcl::isomatch::SignatureMatrix &sheet, const std::string &variant)
+nearestOtherClass (const pcl::isomatch::RowMajorMatrixXf &sheet, const std::string &variant)
 {
   double nearest = std::numeric_limits<double>::infinity ();
   for (const char *other : {"strip0", "tube0", "star0", "figure0", "quadruped0"})
@@ -111,11 +111,11 @@ protected:
     }
   }
   static Cloud::Ptr flat_;
-  static std::map<std::string, pcl::isomatch::SignatureMatrix> flat_signature_;
+  static std::map<std::string, pcl::isomatch::RowMajorMatrixXf> flat_signature_;
   static std::map<std::string, double> other_class_;
 };
 Cloud::Ptr Invariance::flat_;
-std::map<std::string, pcl::isomatch::SignatureMatrix> Invariance::flat_signature_;
+std::map<std::string, pcl::isomatch::RowMajorMatrixXf> Invariance::flat_signature_;
 std::map<std::string, double> Invariance::other_class_;
 
 // Where "≈ 0" must fall: under 0.1 % of the distance to the nearest shape of another class. Rigid

@@ -13,7 +13,7 @@
 #include <random>
 #include <vector>
 
-using pcl::isomatch::CostMatrix;
+using pcl::isomatch::RowMajorMatrixXf;
 using pcl::isomatch::solveLinearAssignment;
 using namespace assignment_test;
 
@@ -21,7 +21,7 @@ namespace
 {
 /** The minimum over all n! assignments, each summed in double in row order. */
 double
-bruteForceMinimum (const CostMatrix &cost)
+bruteForceMinimum (const RowMajorMatrixXf &cost)
 {
   std::vector<int> permutation (static_cast<std::size_t> (cost.rows ()));
   std::iota (permutation.begin (), permutation.end (), 0);
@@ -46,7 +46,7 @@ TEST (LinearAssignment, EqualsBruteForceOnSmallMatrices)
       const int matrices = n <= 6 ? 500 : (n == 7 ? 250 : 100);
       for (int m = 0; m < matrices; ++m)
       {
-        const CostMatrix cost = randomCosts (n, rng, kind.second);
+        const RowMajorMatrixXf cost = randomCosts (n, rng, kind.second);
         std::vector<int> assignment;
         const double total = solveAndCheck (cost, assignment);
         const double best = bruteForceMinimum (cost);
@@ -71,7 +71,7 @@ TEST (LinearAssignment, EqualsBruteForceOnStructuredMatrices)
         a[static_cast<std::size_t> (k)] = fewLevels (rng);
         b[static_cast<std::size_t> (k)] = uniformUnit (rng);
       }
-      CostMatrix same_rows (n, n), same_columns (n, n), rank_one (n, n), constant (n, n);
+      RowMajorMatrixXf same_rows (n, n), same_columns (n, n), rank_one (n, n), constant (n, n);
       for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j)
         {
@@ -80,7 +80,7 @@ TEST (LinearAssignment, EqualsBruteForceOnStructuredMatrices)
           rank_one (i, j) = a[static_cast<std::size_t> (i)] * b[static_cast<std::size_t> (j)];
           constant (i, j) = 2.5f;
         }
-      for (const CostMatrix *cost : {&same_rows, &same_columns, &rank_one, &constant})
+      for (const RowMajorMatrixXf *cost : {&same_rows, &same_columns, &rank_one, &constant})
       {
         std::vector<int> assignment;
         const double total = solveAndCheck (*cost, assignment);
@@ -100,7 +100,7 @@ TEST (LinearAssignment, FindsANonFiniteCostAnywhere)
   for (const int n : {1, 3, 5, 9})
     for (int position = 0; position < n * n; ++position)
     {
-      CostMatrix cost = randomCosts (n, rng, uniformUnit);
+      RowMajorMatrixXf cost = randomCosts (n, rng, uniformUnit);
       cost (position / n, position % n) = bad_values[position % 3];
       std::vector<int> assignment;
       double total = 0.;
@@ -214,15 +214,15 @@ TEST (LinearAssignment, RejectsEmptyNonSquareAndNonFiniteMatrices)
 {
   const float nan = std::numeric_limits<float>::quiet_NaN ();
   const float inf = std::numeric_limits<float>::infinity ();
-  CostMatrix with_nan = CostMatrix::Ones (4, 4), with_inf = CostMatrix::Ones (4, 4),
-             with_minus_inf = CostMatrix::Ones (4, 4);
+  RowMajorMatrixXf with_nan = RowMajorMatrixXf::Ones (4, 4), with_inf = RowMajorMatrixXf::Ones (4, 4),
+             with_minus_inf = RowMajorMatrixXf::Ones (4, 4);
   with_nan (2, 1) = nan;
   with_inf (0, 3) = inf;
   with_minus_inf (3, 0) = -inf;
-  const std::vector<std::pair<CostMatrix, std::string>> bad = {
-      {CostMatrix (0, 0), "empty"},
-      {CostMatrix::Ones (3, 4), "3×4"},
-      {CostMatrix::Ones (4, 3), "square"},
+  const std::vector<std::pair<RowMajorMatrixXf, std::string>> bad = {
+      {RowMajorMatrixXf (0, 0), "empty"},
+      {RowMajorMatrixXf::Ones (3, 4), "3×4"},
+      {RowMajorMatrixXf::Ones (4, 3), "square"},
       {with_nan, "(2, 1)"},
       {with_inf, "(0, 3)"},
       {with_minus_inf, "(3, 0)"}};

@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-using pcl::isomatch::CostMatrix;
+using pcl::isomatch::RowMajorMatrixXf;
 using pcl::isomatch::solveLinearAssignment;
 using namespace assignment_test;
 
@@ -21,7 +21,7 @@ namespace
   * row node to the column nodes. Cost is double for float costs, long long for integer ones. */
 template <typename Cost>
 std::vector<int>
-lemonAssignment (const CostMatrix &cost)
+lemonAssignment (const RowMajorMatrixXf &cost)
 {
   const int n = static_cast<int> (cost.rows ());
   lemon::SmartDigraph graph;
@@ -60,7 +60,7 @@ TEST (LinearAssignment, EqualsNetworkSimplexOnLargeFloatCosts)
   std::mt19937 rng (256);
   for (int m = 0; m < 20; ++m)
   {
-    const CostMatrix cost = m % 2 == 0 ? randomCosts (256, rng, uniformUnit) : chiSquareCosts (256, rng);
+    const RowMajorMatrixXf cost = m % 2 == 0 ? randomCosts (256, rng, uniformUnit) : chiSquareCosts (256, rng);
     std::vector<int> assignment;
     const double total = solveAndCheck (cost, assignment);
     const std::vector<int> oracle = lemonAssignment<double> (cost);
@@ -79,7 +79,7 @@ TEST (LinearAssignment, EqualsNetworkSimplexOnSignatureLikeChiSquareCosts)
       {{1.f, 1.f}, {0.4f, 0.1f}}, {{0.6f, 0.6f}, {0.3f, 0.2f}}};
   for (const auto &[first, second] : shapes)
   {
-    const CostMatrix cost = pcl::isomatch::chiSquareCostMatrix (
+    const RowMajorMatrixXf cost = pcl::isomatch::chiSquareCostMatrix (
         ellipsoidSignature (256, first[0], first[1], rng),
         ellipsoidSignature (256, second[0], second[1], rng));
     std::vector<int> assignment;
@@ -98,7 +98,7 @@ TEST (LinearAssignment, EqualsNetworkSimplexWhenTheAuctionRunsOutOfBids)
   std::mt19937 rng (11);
   for (const int n : {64, 256})
   {
-    CostMatrix alike (n, n), near_constant (n, n);
+    RowMajorMatrixXf alike (n, n), near_constant (n, n);
     std::vector<float> column_cost (static_cast<std::size_t> (n));
     for (float &value : column_cost)
       value = uniformUnit (rng);
@@ -108,7 +108,7 @@ TEST (LinearAssignment, EqualsNetworkSimplexWhenTheAuctionRunsOutOfBids)
         alike (i, j) = column_cost[static_cast<std::size_t> (j)] + (i == j ? 1e-4f : 0.f);
         near_constant (i, j) = 1.f + 1e-6f * static_cast<float> (rng () % 8);
       }
-    for (const CostMatrix *cost : {&alike, &near_constant})
+    for (const RowMajorMatrixXf *cost : {&alike, &near_constant})
     {
       std::vector<int> assignment;
       const double total = solveAndCheck (*cost, assignment);
@@ -125,7 +125,7 @@ TEST (LinearAssignment, EqualsNetworkSimplexOnIntegerCosts)
   for (const int n : {50, 129, 256})
     for (const auto draw : {fewLevels, integerUpTo1000})
     {
-      const CostMatrix cost = randomCosts (n, rng, draw);
+      const RowMajorMatrixXf cost = randomCosts (n, rng, draw);
       std::vector<int> assignment;
       const double total = solveAndCheck (cost, assignment);
       const std::vector<int> oracle = lemonAssignment<long long> (cost);
@@ -139,14 +139,14 @@ TEST (LinearAssignment, EqualsNetworkSimplexOnAdversarialIntegerCosts)
   // c(i, j) = i·j and (i·j) mod n: structured matrices with long price wars and many ties.
   for (const int n : {64, 200})
   {
-    CostMatrix product (n, n), modular (n, n);
+    RowMajorMatrixXf product (n, n), modular (n, n);
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j)
       {
         product (i, j) = static_cast<float> (i * j);
         modular (i, j) = static_cast<float> ((i * j) % n);
       }
-    for (const CostMatrix *cost : {&product, &modular})
+    for (const RowMajorMatrixXf *cost : {&product, &modular})
     {
       std::vector<int> assignment;
       const double total = solveAndCheck (*cost, assignment);
@@ -158,11 +158,11 @@ TEST (LinearAssignment, EqualsNetworkSimplexOnAdversarialIntegerCosts)
 TEST (LinearAssignment, ReusesItsWorkspaceAcrossSizesAndThreads)
 {
   std::mt19937 rng (99);
-  std::vector<CostMatrix> costs;
+  std::vector<RowMajorMatrixXf> costs;
   for (const int n : {256, 3, 100, 1, 256, 17})
     costs.push_back (randomCosts (n, rng, integerUpTo1000));
   std::vector<double> expected;
-  for (const CostMatrix &cost : costs)
+  for (const RowMajorMatrixXf &cost : costs)
   {
     std::vector<int> assignment;
     expected.push_back (solveAndCheck (cost, assignment));
@@ -172,7 +172,7 @@ TEST (LinearAssignment, ReusesItsWorkspaceAcrossSizesAndThreads)
   std::vector<double> totals[2];
   auto solve_all = [&costs] (std::vector<double> &out) {
     for (int repeat = 0; repeat < 3; ++repeat)
-      for (const CostMatrix &cost : costs)
+      for (const RowMajorMatrixXf &cost : costs)
       {
         std::vector<int> assignment;
         double total = 0.;

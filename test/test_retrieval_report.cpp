@@ -138,7 +138,7 @@ TEST (RetrievalMethods, AreaMethodsAddTheLogSizeRatio)
 
   const pcl::isomatch::ShapeSurface once{sphere, 0.0, nullptr, nullptr, nullptr},
       doubled{twice, 0.0, nullptr, nullptr, nullptr};
-  std::vector<pcl::isomatch::SignatureMatrix> plain (2), with_area (2), areas (2);
+  std::vector<pcl::isomatch::RowMajorMatrixXf> plain (2), with_area (2), areas (2);
   ASSERT_TRUE (fps->describe (once, plain[0], error) && fps->describe (doubled, plain[1], error)) << error;
   ASSERT_TRUE (fps_area->describe (once, with_area[0], error) && fps_area->describe (doubled, with_area[1], error))
       << error;
@@ -156,7 +156,8 @@ TEST (RetrievalMethods, AreaMethodsAddTheLogSizeRatio)
   EXPECT_EQ (d_area (0, 1), d_area (1, 0));
   EXPECT_EQ (d_area (0, 0), 0.0);
   // Descriptors without their area row (an old cache) are refused with one line.
-  EXPECT_FALSE (fps_area->dissimilarityMatrix (std::vector<pcl::isomatch::SignatureMatrix> (2, pcl::isomatch::SignatureMatrix::Zero (16, 48)), 1, d_area, error));
+  const std::vector<pcl::isomatch::RowMajorMatrixXf> without_area (2, pcl::isomatch::RowMajorMatrixXf::Zero (16, 48));
+  EXPECT_FALSE (fps_area->dissimilarityMatrix (without_area, 1, d_area, error));
   EXPECT_NE (error.find ("area row"), std::string::npos) << error;
 }
 
@@ -171,7 +172,7 @@ TEST (RetrievalMethods, AreaMethodsTakeAMeshsOwnArea)
   const auto fps_area = pcl::isomatch::makeRetrievalMethod ("fps_area", options, error);
   const auto area = pcl::isomatch::makeRetrievalMethod ("area", options, error);
   ASSERT_TRUE (fps_area && area) << error;
-  pcl::isomatch::SignatureMatrix estimated, from_mesh, with_area;
+  pcl::isomatch::RowMajorMatrixXf estimated, from_mesh, with_area;
   const pcl::isomatch::ShapeSurface cloud{sphere, 0.0, nullptr, nullptr, nullptr},
       mesh_of_area_10{sphere, 10.0, nullptr, nullptr, nullptr};
   ASSERT_TRUE (area->describe (cloud, estimated, error)) << error;

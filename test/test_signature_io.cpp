@@ -28,10 +28,10 @@ scratchFolder (const std::string &name)
   return folder;
 }
 
-pcl::isomatch::SignatureMatrix
+pcl::isomatch::RowMajorMatrixXf
 exampleSignature (int rows, int bins)
 {
-  pcl::isomatch::SignatureMatrix signature (rows, bins);
+  pcl::isomatch::RowMajorMatrixXf signature (rows, bins);
   for (int i = 0; i < rows; ++i)
     for (int b = 0; b < bins; ++b)
       signature (i, b) = static_cast<float> ((i * 31 + b * 7) % 13) / 13.f;
@@ -54,7 +54,7 @@ TEST (SignatureIO, RoundTripKeepsEveryBit)
     const std::string path = (folder / ("s" + std::to_string (bins) + ".pcd")).string ();
     std::string error;
     ASSERT_TRUE (pcl::isomatch::saveSignature (path, signature, error)) << error;
-    pcl::isomatch::SignatureMatrix loaded;
+    pcl::isomatch::RowMajorMatrixXf loaded;
     ASSERT_TRUE (pcl::isomatch::loadSignature (path, loaded, error)) << error;
     ASSERT_EQ (loaded.rows (), 40);
     ASSERT_EQ (loaded.cols (), bins);
@@ -73,7 +73,7 @@ TEST (SignatureIO, DescriptorsHoldAnyFiniteValueSignaturesOnlyBins)
   const std::string path = (folder / "descriptor.pcd").string ();
   std::string error;
   ASSERT_TRUE (pcl::isomatch::saveSignature (path, descriptor, error)) << error;
-  pcl::isomatch::SignatureMatrix loaded;
+  pcl::isomatch::RowMajorMatrixXf loaded;
   ASSERT_TRUE (pcl::isomatch::loadDescriptor (path, loaded, error)) << error;
   EXPECT_TRUE ((loaded.array () == descriptor.array ()).all ());
   EXPECT_FALSE (pcl::isomatch::loadSignature (path, loaded, error));
@@ -104,7 +104,7 @@ TEST (SignatureIO, NotASignatureIsAClearError)
 {
   const fs::path folder = scratchFolder ("errors");
   std::string error;
-  pcl::isomatch::SignatureMatrix loaded;
+  pcl::isomatch::RowMajorMatrixXf loaded;
 
   EXPECT_FALSE (pcl::isomatch::loadSignature ((folder / "missing.pcd").string (), loaded, error));
   EXPECT_NE (error.find ("missing.pcd"), std::string::npos) << error;

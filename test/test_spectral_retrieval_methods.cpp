@@ -33,7 +33,7 @@ dissimilarities (const std::string &name, const std::vector<pcl::PolygonMesh> &m
   std::string error;
   const RetrievalMethod::Ptr method = makeRetrievalMethod (name, SignatureOptions (), error);
   EXPECT_TRUE (method) << error;
-  std::vector<SignatureMatrix> descriptors (meshes.size ());
+  std::vector<RowMajorMatrixXf> descriptors (meshes.size ());
   for (std::size_t i = 0; i < meshes.size (); ++i)
     EXPECT_TRUE (method->describe (surfaceOf (meshes[i], as_cloud, samples), descriptors[i], error)) << error;
   Eigen::MatrixXd matrix;
@@ -86,7 +86,7 @@ TEST (SpectralRetrievalMethods, DescriptorsOfAnotherLayoutAreRefusedWithOneLine)
   const auto spectral = makeRetrievalMethod ("spectral", SignatureOptions (), error);
   ASSERT_TRUE (spectral);
   Eigen::MatrixXd matrix;
-  const std::vector<SignatureMatrix> foreign (2, SignatureMatrix::Ones (1, 50));
+  const std::vector<RowMajorMatrixXf> foreign (2, RowMajorMatrixXf::Ones (1, 50));
   EXPECT_FALSE (spectral->dissimilarityMatrix (foreign, 1, matrix, error));
   EXPECT_NE (error.find ("delete the cache folder"), std::string::npos) << error;
 }

@@ -82,10 +82,10 @@ TEST (SpectralSignature, EqualsTheRetrievalMethodsDescriptorForTheSameSettings)
   std::string error;
   const auto method = makeRetrievalMethod ("spectral", options, error);
   ASSERT_TRUE (method) << error;
-  SignatureMatrix descriptor;
+  RowMajorMatrixXf descriptor;
   ASSERT_TRUE (method->describe ({sampled.points, sampled.area, nullptr, sampled.mesh, nullptr}, descriptor, error))
       << error;
-  const SignatureMatrix library = packSpectralSignature (signatureOf (sampled, options.spectral));
+  const RowMajorMatrixXf library = packSpectralSignature (signatureOf (sampled, options.spectral));
   ASSERT_EQ (descriptor.rows (), library.rows ());
   ASSERT_EQ (descriptor.cols (), library.cols ());
   EXPECT_EQ (descriptor, library);
@@ -129,7 +129,7 @@ TEST (SpectralSignature, MatchingEqualsTheDissimilarityMatrixAndTheRetrievalMeth
 {
   const std::vector<SampledMesh> sheets = threeSheets ();
   std::vector<SpectralSignature> signatures;
-  std::vector<SignatureMatrix> descriptors;
+  std::vector<RowMajorMatrixXf> descriptors;
   for (const auto &sheet : sheets)
   {
     signatures.push_back (signatureOf (sheet));
@@ -225,10 +225,10 @@ TEST (SpectralSignature, FilesRoundTripExactlyAndOtherFilesAreRefusedWithOneLine
 
   // A GDM signature is told apart from a spectral one both ways.
   const std::string gdm = (folder / "gdm.pcd").string ();
-  ASSERT_TRUE (saveSignature (gdm, SignatureMatrix::Constant (4, 16, 1.f / 16), error)) << error;
+  ASSERT_TRUE (saveSignature (gdm, RowMajorMatrixXf::Constant (4, 16, 1.f / 16), error)) << error;
   EXPECT_FALSE (loadSpectralSignature (gdm, loaded, error));
   EXPECT_NE (error.find ("is a GDM histogram signature, not a spectral one"), std::string::npos) << error;
-  SignatureMatrix rows;
+  RowMajorMatrixXf rows;
   EXPECT_FALSE (loadSignature (path, rows, error));
 
   // A truncated file, and one whose trailer row was cut off by hand.

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <pcl_isomatch/row_major_matrix.h>
 #include <pcl_isomatch/signature_matrix.h>
 
 #include <Eigen/Core>
@@ -8,9 +9,6 @@ namespace pcl
 {
 namespace isomatch
 {
-/** \brief A dense matrix of matching costs, row-major so that each row is contiguous. */
-using CostMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
 /** \brief The χ² distance between two histograms (Ruggeri & Saupe 2008, eq. 3):
   * ½ Σ_k (a[k] − b[k])² / (a[k] + b[k]).
   *
@@ -34,8 +32,8 @@ chiSquareDistance (const float *a, const float *b, int bins);
   * \param[in] y the second signature, N_y × B; precondition: y.cols () == x.cols ()
   * \return the N_x × N_y cost matrix
   */
-CostMatrix
-chiSquareCostMatrix (const SignatureMatrix &x, const SignatureMatrix &y);
+RowMajorMatrixXf
+chiSquareCostMatrix (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y);
 
 /** \brief The same cost matrix, written into \a cost, which is resized only when its shape
   * differs: a loop that passes the same matrix reuses its storage, and the large working memory
@@ -45,6 +43,6 @@ chiSquareCostMatrix (const SignatureMatrix &x, const SignatureMatrix &y);
   * \param[out] cost the N_x × N_y cost matrix
   */
 void
-chiSquareCostMatrix (const SignatureMatrix &x, const SignatureMatrix &y, CostMatrix &cost);
+chiSquareCostMatrix (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y, RowMajorMatrixXf &cost);
 } // namespace isomatch
 } // namespace pcl

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <pcl_isomatch/row_major_matrix.h>
 #include <pcl_isomatch/signature_matrix.h>
 
 #include <pcl/point_cloud.h>
@@ -31,12 +32,9 @@ struct DepthImageParameters
   int splat_neighbours = 12;
 };
 
-/** \brief One depth image: row-major, value 0 where no surface is seen, else in (0, 1], larger
-  * nearer to the viewer. */
-using DepthImage = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-/** \brief The six views, in the order +x, −x, +y, −y, +z, −z of the normalised pose. */
-using DepthImages = std::array<DepthImage, 6>;
+/** \brief The six views, in the order +x, −x, +y, −y, +z, −z of the normalised pose; in each, 0
+  * where no surface is seen, else a value in (0, 1], larger nearer to the viewer. */
+using DepthImages = std::array<RowMajorMatrixXf, 6>;
 
 /** \brief Move a cloud into its normalised pose: PCA axes, signs, and the unit cube.
   *
@@ -82,7 +80,7 @@ renderDepthImages (const pcl::PointCloud<pcl::PointXYZ> &normalised, const Depth
   * \param[in] max_frequency k ≥ 0
   */
 Eigen::VectorXf
-lowFrequencyMagnitudes (const DepthImage &image, int max_frequency);
+lowFrequencyMagnitudes (const RowMajorMatrixXf &image, int max_frequency);
 
 /** \brief The depth-image descriptor of a surface: normalisePose, renderDepthImages and the
   * lowFrequencyMagnitudes of each view, one row per view (6 × (k² + k + 1)), compared with
@@ -96,7 +94,7 @@ lowFrequencyMagnitudes (const DepthImage &image, int max_frequency);
   */
 bool
 computeDepthImageDescriptor (const pcl::PointCloud<pcl::PointNormal> &surface, const DepthImageParameters &parameters,
-                             SignatureMatrix &descriptor, std::string &error, DepthImages *images = nullptr);
+                             RowMajorMatrixXf &descriptor, std::string &error, DepthImages *images = nullptr);
 
 /** \brief Write the six images as 8-bit grey PNG files `<prefix>_px.png`, `_nx`, `_py`, `_ny`,
   * `_pz`, `_nz` (white = nearest, black = background), each atomically.

@@ -23,7 +23,7 @@ namespace isomatch
   * \param[out] error one line when signatures differ in size
   */
 bool
-computeDissimilarityMatrix (const std::vector<SignatureMatrix> &signatures, int threads,
+computeDissimilarityMatrix (const std::vector<RowMajorMatrixXf> &signatures, int threads,
                             Eigen::MatrixXd &dissimilarity, std::string &error);
 
 /** \brief Write a dissimilarity matrix as CSV with the shape names as header row and column.

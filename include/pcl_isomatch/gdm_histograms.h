@@ -1,6 +1,6 @@
 #pragma once
 
-#include <pcl_isomatch/geodesic_fps.h>
+#include <pcl_isomatch/row_major_matrix.h>
 #include <pcl_isomatch/signature_matrix.h>
 
 #include <Eigen/Core>
@@ -30,7 +30,7 @@ normaliseGDM (const Eigen::MatrixXf &gdm);
   * \param[in] bins the number B of bins, at least 1
   * \return the N×B signature; an empty matrix (after a PCL_ERROR) on invalid input
   */
-SignatureMatrix
+RowMajorMatrixXf
 computeGDMHistograms (const Eigen::MatrixXf &normalised_gdm, int bins);
 
 /** \brief As computeGDMHistograms (normalised_gdm, bins), with the B equal bins over [0, range]
@@ -41,7 +41,7 @@ computeGDMHistograms (const Eigen::MatrixXf &normalised_gdm, int bins);
   * \return the N×B signature, rows summing to 1; an empty matrix (after a PCL_ERROR) on invalid
   * input
   */
-SignatureMatrix
+RowMajorMatrixXf
 computeGDMHistograms (const Eigen::MatrixXf &gdm, int bins, float range);
 
 /** \brief For each reference point, the histogram of its geodesic distances to every point of
@@ -63,8 +63,8 @@ computeGDMHistograms (const Eigen::MatrixXf &gdm, int bins, float range);
   * result does not depend on it)
   * \return the N×B signature; an empty matrix (after a PCL_ERROR) on invalid input
   */
-SignatureMatrix
-computeSurfaceDistanceHistograms (const DistanceRows &surface_distances, int bins, float range,
+RowMajorMatrixXf
+computeSurfaceDistanceHistograms (const RowMajorMatrixXf &surface_distances, int bins, float range,
                                   bool local = false, unsigned int threads = 1);
 
 /** \brief computeSurfaceDistanceHistograms (surface_distances, bins, range) and
@@ -79,8 +79,8 @@ computeSurfaceDistanceHistograms (const DistanceRows &surface_distances, int bin
   * \return the N × (B + L) matrix of both signatures; an empty matrix (after a PCL_ERROR) when
   * either would be empty
   */
-SignatureMatrix
-computeSurfaceAndLocalDistanceHistograms (const DistanceRows &surface_distances, int bins, float range,
+RowMajorMatrixXf
+computeSurfaceAndLocalDistanceHistograms (const RowMajorMatrixXf &surface_distances, int bins, float range,
                                           int local_bins, float local_range, unsigned int threads = 1);
 
 /** \brief For each reference point, the joint histogram of (geodesic distance to a surface
@@ -99,8 +99,8 @@ computeSurfaceAndLocalDistanceHistograms (const DistanceRows &surface_distances,
   * \param[in] classes the number C of centrality classes, at least 1
   * \return the N × (B·C) signature; an empty matrix (after a PCL_ERROR) on invalid input
   */
-SignatureMatrix
-computeCentralityDistanceHistograms (const DistanceRows &surface_distances, int bins, float range, int classes);
+RowMajorMatrixXf
+computeCentralityDistanceHistograms (const RowMajorMatrixXf &surface_distances, int bins, float range, int classes);
 
 /** \brief The S largest magnitudes of the GDM's eigenvalues, each divided by the sum of all N
   * magnitudes: a global, isometry-, permutation- and scale-invariant summary of the whole matrix

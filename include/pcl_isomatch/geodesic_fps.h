@@ -1,6 +1,7 @@
 #pragma once
 
 #include <pcl_isomatch/geodesic_graph.h>
+#include <pcl_isomatch/row_major_matrix.h>
 #include <pcl_isomatch/shortest_path_search.h>
 #include <pcl_isomatch/thread_count.h>
 
@@ -23,9 +24,6 @@ enum class SamplingMethod
   /** Distinct vertices drawn uniformly at random, "US" in the paper. */
   UNIFORM
 };
-
-/** \brief Row-major rows of distances, one row per reference point. */
-using DistanceRows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 /** \brief Choose N reference points on a geodesic graph and compute their N×N geodesic
   * distance matrix (GDM) (Ruggeri & Saupe 2008, §4–§5).
@@ -166,7 +164,7 @@ class GeodesicFPS
       * \return false as compute () without surface distances, outputs untouched
       */
     bool
-    compute (std::vector<pcl::index_t> &reference_indices, Eigen::MatrixXf &gdm, DistanceRows &surface_distances);
+    compute (std::vector<pcl::index_t> &reference_indices, Eigen::MatrixXf &gdm, RowMajorMatrixXf &surface_distances);
 
     /** \brief The number of vertices outside the largest component in the last compute (). */
     std::size_t
@@ -183,18 +181,18 @@ class GeodesicFPS
       * \a surface_distances (N × input vertices) is given, fill its rows too. */
     Eigen::MatrixXf
     sampleWithGDM (const GeodesicGraph &component, const std::vector<Index> &vertex_of,
-                   std::vector<Index> &chosen, DistanceRows *surface_distances) const;
+                   std::vector<Index> &chosen, RowMajorMatrixXf *surface_distances) const;
 
     /** \brief The row order: points 0 and 1, then the others by decreasing max (d (0, ·),
       * d (1, ·)) (ties: the lower point), from \a row_distances (i, t), the distance from point
       * i to point t. */
     static std::vector<Index>
-    rowOrder (const DistanceRows &row_distances);
+    rowOrder (const RowMajorMatrixXf &row_distances);
 
     /** \brief compute () with or without the surface distances. */
     bool
     computeRows (std::vector<pcl::index_t> &reference_indices, Eigen::MatrixXf &gdm,
-                 DistanceRows *surface_distances);
+                 RowMajorMatrixXf *surface_distances);
 
     /** \brief Farthest points, ties broken by the lowest vertex of the input graph. */
     void

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <pcl_isomatch/row_major_matrix.h>
+
 #include <Eigen/Core>
 
 #include <utility>
@@ -9,11 +11,8 @@ namespace pcl
 {
 namespace isomatch
 {
-/** \brief The matrix of a finite metric space: entry (i, j) is the distance between points i and
-  * j. Square, symmetric, zero diagonal, finite non-negative entries; row-major, as a GDM
-  * descriptor is stored (SignatureMatrix has the same type).
-  */
-using DistanceMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+// A finite metric space is given by its distance matrix: entry (i, j) is the distance between
+// points i and j; square, symmetric, zero diagonal, finite non-negative entries.
 
 /** \brief A relation between the points of two spaces: pairs (index in X, index in Y). */
 using PointCorrespondence = std::vector<std::pair<int, int>>;
@@ -25,7 +24,8 @@ using PointCorrespondence = std::vector<std::pair<int, int>>;
   * distortion bounds the Gromov–Hausdorff distance from above: d_GH(X, Y) = ½ min_R dis (R).
   */
 double
-correspondenceDistortion (const DistanceMatrix &x, const DistanceMatrix &y, const PointCorrespondence &correspondence);
+correspondenceDistortion (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y,
+                          const PointCorrespondence &correspondence);
 
 /** \brief True when every point of X and every point of Y appears in \a correspondence. */
 bool
@@ -43,7 +43,7 @@ isCorrespondence (const PointCorrespondence &correspondence, int x_points, int y
   * \return the bound, in the units of the matrices
   */
 double
-gromovHausdorffLowerBound (const DistanceMatrix &x, const DistanceMatrix &y);
+gromovHausdorffLowerBound (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y);
 
 /** \brief An upper bound of d_GH (X, Y): half the distortion of a correspondence built point by
   * point, after Mémoli & Sapiro (FoCM 2005), whose computational framework approximates d_GH of
@@ -75,7 +75,7 @@ gromovHausdorffLowerBound (const DistanceMatrix &x, const DistanceMatrix &y);
   * \return the bound, in the units of the matrices
   */
 double
-gromovHausdorffUpperBound (const DistanceMatrix &x, const DistanceMatrix &y,
+gromovHausdorffUpperBound (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y,
                            PointCorrespondence *correspondence = nullptr);
 } // namespace isomatch
 } // namespace pcl

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <pcl_isomatch/chi_square_distance.h>
+#include <pcl_isomatch/row_major_matrix.h>
 
 #include <string>
 #include <vector>
@@ -31,7 +31,7 @@ namespace isomatch
   * NaN or infinite values
   */
 bool
-solveLinearAssignment (const CostMatrix &cost, std::vector<int> &row_to_column,
+solveLinearAssignment (const RowMajorMatrixXf &cost, std::vector<int> &row_to_column,
                        double &total_cost, std::string &error);
 } // namespace isomatch
 } // namespace pcl

@@ -72,13 +72,13 @@ public:
 
   /** \brief Compute the descriptor of one surface (thread-safe, deterministic). */
   virtual bool
-  describe (const ShapeSurface &surface, SignatureMatrix &descriptor, std::string &error) const = 0;
+  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const = 0;
 
   /** \brief The all-against-all dissimilarity of descriptors (symmetric, zero diagonal), on
     * \a threads threads (0 = all cores), the same for any thread count.
     */
   virtual bool
-  dissimilarityMatrix (const std::vector<SignatureMatrix> &descriptors, int threads,
+  dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads,
                        Eigen::MatrixXd &dissimilarity, std::string &error) const = 0;
 };
 

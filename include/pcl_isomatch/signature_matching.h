@@ -36,7 +36,7 @@ struct SignatureMatch
   * differ in N or B
   */
 bool
-matchSignatures (const SignatureMatrix &x, const SignatureMatrix &y, SignatureMatch &match,
+matchSignatures (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y, SignatureMatch &match,
                  std::string &error);
 } // namespace isomatch
 } // namespace pcl

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <pcl_isomatch/point_types.h>
+#include <pcl_isomatch/row_major_matrix.h>
 
 #include <pcl/point_cloud.h>
 
@@ -12,21 +13,19 @@ namespace pcl
 {
 namespace isomatch
 {
-/** \brief A shape signature as a dense N×B matrix: row i is the histogram of reference point i.
+/** \brief Copy a cloud of histogram points into an N×B matrix.
   *
-  * The matching and retrieval code works on this run-time sized form, so a collection can be
+  * A signature is an N×B RowMajorMatrixXf whose row i is the histogram of reference point i. The
+  * matching and retrieval code works on this run-time sized form, so a collection can be
   * processed with any bin count; the pcl::Feature classes produce PointCloud<GDMHistogram<B>>,
   * which converts to and from it.
   */
-using SignatureMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-/** \brief Copy a cloud of histogram points into an N×B matrix. */
 template <typename PointT>
-SignatureMatrix
+RowMajorMatrixXf
 toSignatureMatrix (const pcl::PointCloud<PointT> &cloud)
 {
   constexpr int bins = PointT::descriptorSize ();
-  SignatureMatrix matrix (static_cast<Eigen::Index> (cloud.size ()), bins);
+  RowMajorMatrixXf matrix (static_cast<Eigen::Index> (cloud.size ()), bins);
   for (std::size_t i = 0; i < cloud.size (); ++i)
     for (int b = 0; b < bins; ++b)
       matrix (static_cast<Eigen::Index> (i), b) = cloud[i].histogram[b];
@@ -38,7 +37,7 @@ toSignatureMatrix (const pcl::PointCloud<PointT> &cloud)
   */
 template <typename PointT>
 bool
-fromSignatureMatrix (const SignatureMatrix &matrix, pcl::PointCloud<PointT> &cloud)
+fromSignatureMatrix (const RowMajorMatrixXf &matrix, pcl::PointCloud<PointT> &cloud)
 {
   constexpr int bins = PointT::descriptorSize ();
   if (matrix.cols () != bins)
@@ -64,7 +63,7 @@ fromSignatureMatrix (const SignatureMatrix &matrix, pcl::PointCloud<PointT> &clo
   * \return true on success
   */
 bool
-loadSignature (const std::string &path, SignatureMatrix &signature, std::string &error);
+loadSignature (const std::string &path, RowMajorMatrixXf &signature, std::string &error);
 
 /** \brief Read a descriptor that saveSignature wrote: a signature file whose values may be any
   * finite numbers (a retrieval method's descriptor need not be a histogram, e.g. it may carry a
@@ -75,12 +74,12 @@ loadSignature (const std::string &path, SignatureMatrix &signature, std::string 
   * \return true on success
   */
 bool
-loadDescriptor (const std::string &path, SignatureMatrix &descriptor, std::string &error);
+loadDescriptor (const std::string &path, RowMajorMatrixXf &descriptor, std::string &error);
 
 /** \brief Write a signature as a binary .pcd of GDMHistogram points, atomically.
   * \return true on success; on failure \a error says why and no file is left at \a path.
   */
 bool
-saveSignature (const std::string &path, const SignatureMatrix &signature, std::string &error);
+saveSignature (const std::string &path, const RowMajorMatrixXf &signature, std::string &error);
 } // namespace isomatch
 } // namespace pcl

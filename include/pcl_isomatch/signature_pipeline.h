@@ -121,7 +121,7 @@ describeSignatureParameters (const SignatureParameters &parameters);
 struct SignatureResult
 {
   /** N×B: row i is the histogram of reference point i. */
-  SignatureMatrix signature;
+  RowMajorMatrixXf signature;
   /** The cloud indices of the reference points, in the order of the rows. */
   std::vector<pcl::index_t> reference_indices;
   /** The N×N geodesic distances between the reference points, in the cloud's units (before

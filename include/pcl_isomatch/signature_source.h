@@ -36,7 +36,7 @@ isSignatureFile (const std::string &path);
   */
 bool
 obtainSignature (const std::string &path, const SignatureOptions &options,
-                 SignatureMatrix &signature, SignatureSourceReport &report, std::string &error);
+                 RowMajorMatrixXf &signature, SignatureSourceReport &report, std::string &error);
 
 /** \brief Read a spectral signature file, or load a mesh / cloud and compute its spectral
   * signature (options.spectral), with the mesh's own Laplacian and area for a mesh.

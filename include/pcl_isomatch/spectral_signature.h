@@ -86,7 +86,7 @@ struct SpectralSignature
 {
   /** N × T (or N × E): the unit-area heat (wave) kernel signature of each reference point,
     * normalised to sum 1. */
-  SignatureMatrix rows;
+  RowMajorMatrixXf rows;
   /** K eigenvalues times the area (the scale-invariant ShapeDNA). */
   Eigen::VectorXd spectrum;
   /** The surface area: the mesh's, else estimated from the points. */
@@ -146,14 +146,14 @@ computeSpectralSignature (const pcl::PointCloud<pcl::PointNormal>::ConstPtr &poi
 /** \brief The signature as one matrix of T columns, for caches and files: the N rows, then the K
   * eigenvalues row after row (the last row padded with zeros), then a row holding the area and K.
   */
-SignatureMatrix
+RowMajorMatrixXf
 packSpectralSignature (const SpectralSignature &signature);
 
 /** \brief Read back what packSpectralSignature wrote (reference indices are not kept).
   * \return false, with one line in \a error, when \a packed is not of that layout
   */
 bool
-unpackSpectralSignature (const SignatureMatrix &packed, SpectralSignature &signature, std::string &error);
+unpackSpectralSignature (const RowMajorMatrixXf &packed, SpectralSignature &signature, std::string &error);
 
 /** \brief Write a spectral signature as a binary .pcd (field `spectral_signature`, the packed
   * rows), atomically; on failure no file is left at \a path. */

@@ -166,9 +166,9 @@ selectUsablePoints (const pcl::PointCloud<PointInT> &cloud, const pcl::IndicesCo
 /** \brief The row histograms of the settings: the paper's (GDM rows over [0, max] of the
   * normalised GDM) or a variant. Every range is a multiple of a distance of the shape itself, so
   * the histograms do not change with its scale. */
-inline SignatureMatrix
-histograms (const Eigen::MatrixXf &gdm, const DistanceRows *surface_distances, const SignatureParameters &parameters,
-            unsigned int threads)
+inline RowMajorMatrixXf
+histograms (const Eigen::MatrixXf &gdm, const RowMajorMatrixXf *surface_distances,
+            const SignatureParameters &parameters, unsigned int threads)
 {
   if (!surface_distances && parameters.histogram_range == HistogramRange::MAXIMUM)
     return computeGDMHistograms (normaliseGDM (gdm), parameters.bins);
@@ -185,7 +185,7 @@ histograms (const Eigen::MatrixXf &gdm, const DistanceRows *surface_distances, c
   // The global histograms, followed by the local ones when one pass counts both (without
   // centrality classes).
   const bool one_pass = parameters.centrality_classes <= 1 && parameters.local_bins > 0;
-  const SignatureMatrix counted =
+  const RowMajorMatrixXf counted =
       one_pass ? computeSurfaceAndLocalDistanceHistograms (*surface_distances, parameters.bins, range,
                                                           parameters.local_bins, local_range, threads)
       : parameters.centrality_classes > 1
@@ -193,7 +193,7 @@ histograms (const Eigen::MatrixXf &gdm, const DistanceRows *surface_distances, c
           : computeSurfaceDistanceHistograms (*surface_distances, parameters.bins, range, false, threads);
   if (counted.size () == 0)
     return {};
-  SignatureMatrix local (counted.rows (), 0);
+  RowMajorMatrixXf local (counted.rows (), 0);
   if (parameters.local_bins > 0 && !one_pass)
   {
     local = computeSurfaceDistanceHistograms (*surface_distances, parameters.local_bins, local_range, true, threads);
@@ -209,7 +209,7 @@ histograms (const Eigen::MatrixXf &gdm, const DistanceRows *surface_distances, c
   }
   if (local.cols () == 0 && spectrum.size () == 0)
     return counted;
-  SignatureMatrix rows (counted.rows (), counted.cols () + local.cols () + spectrum.size ());
+  RowMajorMatrixXf rows (counted.rows (), counted.cols () + local.cols () + spectrum.size ());
   rows.leftCols (counted.cols ()) = counted;
   rows.middleCols (counted.cols (), local.cols ()) = local;
   rows.rightCols (spectrum.size ()) = spectrum.replicate (counted.rows (), 1);
@@ -304,7 +304,7 @@ computeSignatureStages (const typename pcl::PointCloud<PointInT>::ConstPtr &clou
   sampler.setSeed (parameters.seed);
   sampler.setNumberOfThreads (threads);
   const bool surface_histograms = parameters.histogram_source == HistogramSource::SURFACE;
-  DistanceRows surface_distances;
+  RowMajorMatrixXf surface_distances;
   const bool sampled = surface_histograms ? sampler.compute (stages.reference_indices, stages.gdm, surface_distances)
                                           : sampler.compute (stages.reference_indices, stages.gdm);
   stages.dropped_vertices = sampler.getNumberOfDroppedVertices ();

@@ -9,7 +9,7 @@ shapes of every class (cat0, cat2, …) queried among themselves; the odd-number
 import pathlib
 import re
 
-from write_results_md import read_matrix
+from dissimilarity_csv import read_matrix
 
 # Powers of two across the range where either part dominates: a ShapeDNA distance is tens of units, δh
 # of 128 heat kernel rows a few, |ln (√A₁ / √A₂)| tenths.

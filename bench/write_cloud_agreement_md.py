@@ -5,31 +5,27 @@
 
 Each RESULTS_DIR/<NAME>_with_clouds holds the dissimilarity matrices of a collection in which every
 mesh <shape> has its bare cloud cloud<shape>."""
-import csv
 import pathlib
-import re
 import statistics
 import sys
+
+from dissimilarity_csv import read_matrix
 
 METHODS = {"shapedna": "ShapeDNA (eigenvalues × area)", "shapedna_size": "ShapeDNA, size kept"}
 
 
 def shape_class(name):
-    return re.sub(r"\d+$", "", name)
+    return name.rstrip("0123456789")
 
 
-def load(path):
-    with open(path, newline="") as f:
-        table = list(csv.reader(f))
-    names = table[0][1:]
-    return names, {(a, b): float(v) for row in table[1:] for a, b, v in ((row[0], n, x) for n, x in zip(names, row[1:]))}
+def ranking(query, gallery, d):
+    """The gallery's indices nearest first, ties broken by index as evaluateRetrieval does."""
+    return sorted(gallery, key=lambda j: (d[query][j], j))
 
 
-def first_tier(query, gallery, d, relevant, exclude=None):
-    ranked = sorted((g for g in gallery if g != exclude), key=lambda g: (d[query, g], g))
-    hits = [g for g in ranked if shape_class(g) == relevant]
-    k = len(hits)
-    return sum(shape_class(g) == relevant for g in ranked[:k]) / k, shape_class(ranked[0]) == relevant, ranked[0]
+def first_tier(ranked, names, relevant):
+    k = sum(shape_class(names[j]) == relevant for j in ranked)
+    return sum(shape_class(names[j]) == relevant for j in ranked[:k]) / k
 
 
 def percent(values):
@@ -37,24 +33,23 @@ def percent(values):
 
 
 def section(results, name, method):
-    names, d = load(results / f"{name}_with_clouds" / f"dissimilarity_{method}.csv")
-    meshes = [n for n in names if not n.startswith("cloud")]
-    classes = sorted({shape_class(m) for m in meshes})
+    names, d = read_matrix(results / f"{name}_with_clouds" / f"dissimilarity_{method}.csv")
+    index = {n: i for i, n in enumerate(names)}
+    meshes = [i for i, n in enumerate(names) if not n.startswith("cloud")]
+    clouds = [index["cloud" + names[m]] for m in meshes]
+    classes = sorted({shape_class(names[m]) for m in meshes})
     per_class = {c: {"ratio": [], "cm_ft": [], "cm_nn": [], "own": [], "cc_ft": [], "mm_ft": []} for c in classes}
-    clouds = ["cloud" + m for m in meshes]
-    for m in meshes:
-        c = shape_class(m)
-        cloud = "cloud" + m
-        other = min(d[m, o] for o in meshes if shape_class(o) != c)
+    for m, cloud in zip(meshes, clouds):
+        c = shape_class(names[m])
         row = per_class[c]
-        row["ratio"].append(d[m, cloud] / other)
-        ft, nn, nearest = first_tier(cloud, meshes, d, c)
-        row["cm_ft"].append(ft)
-        row["cm_nn"].append(nn)
-        row["own"].append(nearest == m)
-        if sum(shape_class(o) == c for o in meshes) > 1:
-            row["cc_ft"].append(first_tier(cloud, clouds, d, "cloud" + c, exclude=cloud)[0])
-            row["mm_ft"].append(first_tier(m, meshes, d, c, exclude=m)[0])
+        row["ratio"].append(d[m][cloud] / min(d[m][o] for o in meshes if shape_class(names[o]) != c))
+        to_meshes = ranking(cloud, meshes, d)
+        row["cm_ft"].append(first_tier(to_meshes, names, c))
+        row["cm_nn"].append(shape_class(names[to_meshes[0]]) == c)
+        row["own"].append(to_meshes[0] == m)
+        if sum(shape_class(names[o]) == c for o in meshes) > 1:
+            row["cc_ft"].append(first_tier(ranking(cloud, [o for o in clouds if o != cloud], d), names, "cloud" + c))
+            row["mm_ft"].append(first_tier(ranking(m, [o for o in meshes if o != m], d), names, c))
     out = [f"### {METHODS[method]}", "",
            "| class | members | cloud ↔ mesh / nearest other class, median | cloud → meshes NN / FT | own mesh "
            "nearest | FT clouds among clouds | FT meshes among meshes |", "|---|---|---|---|---|---|---|"]

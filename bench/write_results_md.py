@@ -9,6 +9,7 @@ import subprocess
 import sys
 
 import spectral_weights
+from dissimilarity_csv import read_matrix
 
 # Table 1 of Ruggeri & Saupe 2008 (their 24 models), for comparison: P50, P100, BEP(=ST), RP(=FT), NN.
 PAPER = {
@@ -67,16 +68,6 @@ def protocol_section(results, docs, protocol, title):
             out += [f"| {r['class']} | {r['members']} | {r['NN']} | {r['FT']} | {r['ST']} |" for r in per_class]
             out.append("")
     return out
-
-
-def read_matrix(path):
-    table = rows_of(path)
-    return table[0][1:], [[float(x) for x in row[1:]] for row in table[1:]]
-
-
-def rows_of(path):
-    with open(path, newline="") as f:
-        return list(csv.reader(f))
 
 
 def scores(dissimilarity, classes):

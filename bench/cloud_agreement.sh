@@ -24,19 +24,20 @@ synthetic="$results/synthetic_collection"
 [ -d "$synthetic" ] || build/apps/pcl_isomatch_synthetic "$synthetic" > /dev/null
 
 measure () { # measure NAME MESH_DIR
-  local name=$1 meshes=$2
-  local clouds="$results/${name}_clouds_collection" both="$results/${name}_with_clouds_collection"
+  local name=$1 meshes
+  meshes=$(cd "$2" && pwd)
+  local clouds="$PWD/$results/${name}_clouds_collection" both="$results/${name}_with_clouds_collection"
   bash bench/tosca_clouds.sh "$meshes" "$clouds"
   rm -rf "$both"
   mkdir -p "$both"
   for mesh in "$meshes"/*.ply; do
     local shape
     shape=$(basename "$mesh" .ply)
-    ln -s "$(cd "$(dirname "$mesh")" && pwd)/$shape.ply" "$both/$shape.ply"
-    ln -s "$PWD/$clouds/$shape.pcd" "$both/cloud$shape.pcd"
+    ln -s "$mesh" "$both/$shape.ply"
+    ln -s "$clouds/$shape.pcd" "$both/cloud$shape.pcd"
   done
-  echo "build/apps/pcl_isomatch_retrieval $both $results/${name}_with_clouds -methods $methods" |
-    sed "s|$data|DATA_DIR|g" > "$results/${name}_with_clouds.command"
+  echo "build/apps/pcl_isomatch_retrieval $both $results/${name}_with_clouds -methods $methods" \
+    > "$results/${name}_with_clouds.command"
   build/apps/pcl_isomatch_retrieval "$both" "$results/${name}_with_clouds" -methods "$methods" -cache "$cache" |
     grep "^>"
 }

@@ -80,10 +80,11 @@ settings ()
   const SpectralSignatureParameters defaults;
   std::vector<Setting> all;
   const auto add = [&all, &defaults] (const std::string &family, const std::string &value,
-                                      const std::function<void (SpectralSignatureParameters &)> &change) {
+                                      const std::function<void (SpectralSignatureParameters &)> &change,
+                                      RowCost cost = RowCost::kChiSquare) {
     SpectralSignatureParameters p = defaults;
     change (p);
-    all.push_back ({family, value, p});
+    all.push_back ({family, value, p, cost});
   };
   for (const int n : {32, 64, 128, 256})
     add ("N (reference points)", std::to_string (n), [n] (auto &p) { p.reference.reference_points = n; });
@@ -108,10 +109,8 @@ settings ()
            });
   const std::string costs = "row cost (heat kernel rows, exact assignment)";
   add (costs, "χ² of rows summing to 1", [] (auto &) {});
-  add (costs, "squared Euclidean of rows summing to 1", [] (auto &) {});
-  all.back ().cost = RowCost::kSquaredEuclidean;
-  add (costs, "squared Euclidean of rows of unit length", [] (auto &) {});
-  all.back ().cost = RowCost::kSquaredEuclideanUnitLength;
+  add (costs, "squared Euclidean of rows summing to 1", [] (auto &) {}, RowCost::kSquaredEuclidean);
+  add (costs, "squared Euclidean of rows of unit length", [] (auto &) {}, RowCost::kSquaredEuclideanUnitLength);
   for (const int k : {10, 20, 30, 50})
     add ("K (ShapeDNA eigenvalues)", std::to_string (k), [k] (auto &p) { p.spectrum_eigenvalues = k; });
   return all;

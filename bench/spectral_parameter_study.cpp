@@ -86,7 +86,7 @@ settings ()
     change (p);
     all.push_back ({family, value, p, cost});
   };
-  for (const int n : {32, 64, 128, 256})
+  for (const int n : {32, 64, 128, 256, 512, 1024})
     add ("N (reference points)", std::to_string (n), [n] (auto &p) { p.reference.reference_points = n; });
   for (const int pairs : {26, 51, 101})
     add ("eigenpairs summed by the heat kernel", std::to_string (pairs), [pairs] (auto &p) { p.eigenpairs = pairs; });
@@ -238,7 +238,7 @@ loadShapes (const std::string &folder, std::vector<Shape> &shapes, std::string &
     shape.area = report.mesh_area;
     SignatureParameters reference = spectralReferenceParameters (most);
     reference.threads = 1;
-    for (const int n : {32, 64, 128, 256})
+    for (const int n : {32, 64, 128, 256, 512, 1024})
     {
       if (!ok)
         break;

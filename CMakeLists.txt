@@ -37,7 +37,6 @@ add_library(pcl_isomatch
   src/chi_square_kernels.cpp
   src/collection.cpp
   src/collection_description.cpp
-  src/command_line.cpp
   src/depth_image_descriptor.cpp
   src/descriptor_cache.cpp
   src/dissimilarity_matrix.cpp
@@ -69,7 +68,6 @@ add_library(pcl_isomatch
   src/shortest_path_search.cpp
   src/signature_matching.cpp
   src/signature_matrix.cpp
-  src/signature_options.cpp
   src/signature_pipeline.cpp
   src/signature_source.cpp
   src/spectral_descriptors.cpp

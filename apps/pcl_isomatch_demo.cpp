@@ -1,9 +1,10 @@
 // pcl_isomatch_demo: the main job on the embedded synthetic collection — signatures, the
 // all-against-all dissimilarity matrix and the retrieval measures NN / first tier / second tier.
-#include <pcl_isomatch/command_line.h>
+#include "command_line.h"
+#include "signature_option_parsing.h"
+
 #include <pcl_isomatch/dissimilarity_matrix.h>
 #include <pcl_isomatch/retrieval.h>
-#include <pcl_isomatch/signature_options.h>
 #include <pcl_isomatch/spectral_matching.h>
 #include <pcl_isomatch/surfel_sampling.h>
 #include <pcl_isomatch/synthetic_shapes.h>

@@ -1,7 +1,8 @@
 // pcl_isomatch_depth_images: the six depth images of the "depth" retrieval method as PNG files,
 // to see what that descriptor looks at.
 
-#include <pcl_isomatch/command_line.h>
+#include "command_line.h"
+
 #include <pcl_isomatch/depth_image_descriptor.h>
 #include <pcl_isomatch/surface_loading.h>
 

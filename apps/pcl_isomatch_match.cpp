@@ -1,6 +1,8 @@
 // pcl_isomatch_match: two surfaces or signatures → their dissimilarity and correspondences.
+#include "command_line.h"
+#include "signature_option_parsing.h"
+
 #include <pcl_isomatch/atomic_file.h>
-#include <pcl_isomatch/command_line.h>
 #include <pcl_isomatch/signature_matching.h>
 #include <pcl_isomatch/signature_source.h>
 #include <pcl_isomatch/spectral_matching.h>

@@ -1,8 +1,10 @@
 // pcl_isomatch_retrieval: a collection → per method descriptors (cached), the all-against-all
 // dissimilarity matrix (CSV and image), Table 1's measures, per-class scores and the PR plot.
+#include "command_line.h"
+#include "signature_option_parsing.h"
+
 #include <pcl_isomatch/atomic_file.h>
 #include <pcl_isomatch/collection_description.h>
-#include <pcl_isomatch/command_line.h>
 #include <pcl_isomatch/dissimilarity_matrix.h>
 #include <pcl_isomatch/retrieval_report.h>
 

@@ -1,6 +1,7 @@
 // pcl_isomatch_sample: draw an oriented point cloud (surfels) from a triangle mesh.
 
-#include <pcl_isomatch/command_line.h>
+#include "command_line.h"
+
 #include <pcl_isomatch/mesh_io.h>
 #include <pcl_isomatch/surfel_sampling.h>
 

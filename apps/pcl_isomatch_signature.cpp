@@ -1,8 +1,9 @@
 // pcl_isomatch_signature: a mesh or cloud → its spectral or GDM histogram signature (.pcd).
+#include "command_line.h"
+#include "signature_option_parsing.h"
+
 #include <pcl_isomatch/atomic_file.h>
-#include <pcl_isomatch/command_line.h>
 #include <pcl_isomatch/file_extension.h>
-#include <pcl_isomatch/signature_options.h>
 #include <pcl_isomatch/spectral_signature.h>
 
 #include <pcl/console/time.h>

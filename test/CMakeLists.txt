@@ -1,21 +1,32 @@
-# One GoogleTest executable per test/test_<stage>.cpp, each registered with CTest.
+# One GoogleTest executable per test_<stage>.cpp, each registered with CTest. The folders mirror
+# the targets: test/ the library, test/tools/ the tools' shared command-line code.
 find_package(GTest REQUIRED)
 # Boost.Graph's Dijkstra is the shortest-path tests' oracle (boost_dijkstra_oracle.h).
 find_package(Boost REQUIRED)
 include(GoogleTest)
 
-file(GLOB PCL_ISOMATCH_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# The tests of FOLDER, each linked with LIBRARY, the target they test.
+function(pcl_isomatch_add_tests folder library)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_*.cpp)
+  if(NOT lemon_FOUND)
+    list(REMOVE_ITEM test_sources ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/test_linear_assignment_lemon.cpp)
+  endif()
+  foreach(test_source ${test_sources})
+    get_filename_component(test_name ${test_source} NAME_WE)
+    add_executable(${test_name} ${test_source})
+    target_include_directories(${test_name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${test_name} PRIVATE ${library} pcl_io Boost::headers GTest::gtest_main)
+    gtest_discover_tests(${test_name} DISCOVERY_MODE PRE_TEST
+      PROPERTIES ENVIRONMENT "PCL_ISOMATCH_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}")
+  endforeach()
+endfunction()
+
 find_package(lemon QUIET)
-if(NOT lemon_FOUND)
-  list(REMOVE_ITEM PCL_ISOMATCH_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_linear_assignment_lemon.cpp)
+pcl_isomatch_add_tests(. pcl_isomatch)
+# The tools' shared command-line code is built with the tools.
+if(PCL_ISOMATCH_BUILD_APPS)
+  pcl_isomatch_add_tests(tools pcl_isomatch_tools)
 endif()
-foreach(test_source ${PCL_ISOMATCH_TEST_SOURCES})
-  get_filename_component(test_name ${test_source} NAME_WE)
-  add_executable(${test_name} ${test_source})
-  target_link_libraries(${test_name} PRIVATE pcl_isomatch pcl_io Boost::headers GTest::gtest_main)
-  gtest_discover_tests(${test_name} DISCOVERY_MODE PRE_TEST
-    PROPERTIES ENVIRONMENT "PCL_ISOMATCH_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}")
-endforeach()
 
 # test_linear_assignment_lemon checks the solver against LEMON's min-cost flow, a test-only
 # oracle for matrices too large for brute force. Without LEMON it is not built, and CTest reports

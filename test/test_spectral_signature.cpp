@@ -2,7 +2,6 @@
 #include "temporary_folder.h"
 
 #include <pcl_isomatch/retrieval_methods.h>
-#include <pcl_isomatch/signature_options.h>
 #include <pcl_isomatch/spectral_matching.h>
 #include <pcl_isomatch/spectral_signature.h>
 #include <pcl_isomatch/surfel_sampling.h>
@@ -89,40 +88,6 @@ TEST (SpectralSignature, EqualsTheRetrievalMethodsDescriptorForTheSameSettings)
   ASSERT_EQ (descriptor.rows (), library.rows ());
   ASSERT_EQ (descriptor.cols (), library.cols ());
   EXPECT_EQ (descriptor, library);
-}
-
-TEST (SpectralSignature, ParsedOptionsDefaultToTheSpectralMethodWithItsOwnReferencePoints)
-{
-  const char *defaults[] = {"app"};
-  SignatureOptions options;
-  std::string error;
-  ASSERT_TRUE (parseSignatureOptions (1, const_cast<char **> (defaults), options, error, MethodOption::ACCEPTED));
-  EXPECT_EQ (options.method, SignatureMethod::SPECTRAL);
-  EXPECT_EQ (options.spectral.reference.reference_points, kDefaultSpectralReferencePoints);
-  EXPECT_EQ (describeSpectralSignatureParameters (options.spectral),
-             describeSpectralSignatureParameters (SpectralSignatureParameters ()));
-  EXPECT_EQ (describeSignatureMethod (options).rfind ("method=spectral ", 0), 0u) << describeSignatureMethod (options);
-
-  const char *paper[] = {"app", "-method", "paper", "-n", "64"};
-  ASSERT_TRUE (parseSignatureOptions (5, const_cast<char **> (paper), options, error, MethodOption::ACCEPTED));
-  EXPECT_EQ (options.method, SignatureMethod::GDM);
-  EXPECT_EQ (describeSignatureParameters (options.signature), [] {
-    SignatureParameters expected = paperSignatureParameters ();
-    expected.reference_points = 64;
-    return describeSignatureParameters (expected);
-  }());
-
-  const char *bins_with_spectral[] = {"app", "-bins", "8"};
-  SignatureOptions refused;
-  EXPECT_FALSE (parseSignatureOptions (3, const_cast<char **> (bins_with_spectral), refused, error,
-                                       MethodOption::ACCEPTED));
-  EXPECT_EQ (error, "option -bins shapes the GDM signature only; give it with -method gdm or paper");
-  // The retrieval app has no -method: there -bins shapes its GDM methods.
-  EXPECT_TRUE (parseSignatureOptions (3, const_cast<char **> (bins_with_spectral), refused, error)) << error;
-
-  const char *unknown[] = {"app", "-method", "dna"};
-  EXPECT_FALSE (parseSignatureOptions (3, const_cast<char **> (unknown), refused, error, MethodOption::ACCEPTED));
-  EXPECT_EQ (error, "option -method must be spectral, spectral_size, gdm or paper; see -h");
 }
 
 TEST (SpectralSignature, MatchingEqualsTheDissimilarityMatrixAndTheRetrievalMethod)

@@ -1,5 +1,5 @@
-#include <pcl_isomatch/command_line.h>
-#include <pcl_isomatch/signature_options.h>
+#include "command_line.h"
+#include "signature_option_parsing.h"
 
 #include <pcl/console/parse.h>
 #include <pcl/console/print.h>

@@ -1,4 +1,4 @@
-#include <pcl_isomatch/command_line.h>
+#include "command_line.h"
 
 #include <pcl/console/parse.h>
 

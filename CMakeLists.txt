@@ -28,6 +28,7 @@ endif()
 include(GNUInstallDirs)
 include(cmake/pcl_isomatchDependencies.cmake)
 include(cmake/pcl_isomatchSanitizers.cmake)
+include(cmake/pcl_isomatchLayering.cmake)
 
 add_library(pcl_isomatch
   src/assignment_kernels.cpp
@@ -35,19 +36,12 @@ add_library(pcl_isomatch
   src/batched_shortest_paths.cpp
   src/chi_square_distance.cpp
   src/chi_square_kernels.cpp
-  src/collection.cpp
-  src/collection_description.cpp
-  src/depth_image_descriptor.cpp
-  src/descriptor_cache.cpp
-  src/dissimilarity_matrix.cpp
   src/esig_estimation.cpp
   src/file_extension.cpp
   src/gdm_histogram_signature.cpp
   src/gdm_histograms.cpp
   src/geodesic_fps.cpp
   src/geodesic_graph.cpp
-  src/global_histograms.cpp
-  src/gromov_hausdorff.cpp
   src/histogram_correspondence_estimation.cpp
   src/huge_pages.cpp
   src/io_support.cpp
@@ -61,10 +55,6 @@ add_library(pcl_isomatch
   src/point_cloud_laplacian.cpp
   src/point_fields.cpp
   src/poisson_disk_thinning.cpp
-  src/retrieval.cpp
-  src/retrieval_method_support.cpp
-  src/retrieval_methods.cpp
-  src/retrieval_report.cpp
   src/shortest_path_search.cpp
   src/signature_matching.cpp
   src/signature_matrix.cpp
@@ -73,14 +63,11 @@ add_library(pcl_isomatch
   src/spectral_descriptors.cpp
   src/spectral_matching.cpp
   src/spectral_point_signature_estimation.cpp
-  src/spectral_retrieval_methods.cpp
   src/spectral_signature.cpp
   src/surface_area.cpp
   src/surface_loading.cpp
   src/surfel_sampling.cpp
   src/sweep_kernels.cpp
-  src/synthetic_meshing.cpp
-  src/synthetic_shapes.cpp
   src/uniform_grid.cpp
   src/value_range.cpp)
 add_library(pcl_isomatch::pcl_isomatch ALIAS pcl_isomatch)
@@ -97,6 +84,40 @@ pcl_isomatch_link_dependencies(pcl_isomatch)
 # Spectra (header only) is used by src/ alone, so the installed package does not need it.
 find_package(spectra 1.0 REQUIRED CONFIG)
 target_link_libraries(pcl_isomatch PRIVATE $<BUILD_INTERFACE:Spectra::Spectra>)
+
+# The retrieval experiments over collections: descriptor caches, dissimilarity matrices, retrieval
+# measures and reports, the synthetic collection, and the peer methods (baselines/) of Table 1. An
+# optional component of the package; the method itself, pcl_isomatch, does not depend on it.
+# The app pcl_isomatch_retrieval has the library's name: the library's target is
+# pcl_isomatch_retrieval_library, its file libpcl_isomatch_retrieval, its imported name
+# pcl_isomatch::retrieval.
+add_library(pcl_isomatch_retrieval_library
+  src/retrieval/collection.cpp
+  src/retrieval/collection_description.cpp
+  src/retrieval/descriptor_cache.cpp
+  src/retrieval/dissimilarity_matrix.cpp
+  src/retrieval/retrieval.cpp
+  src/retrieval/retrieval_method_support.cpp
+  src/retrieval/retrieval_methods.cpp
+  src/retrieval/retrieval_report.cpp
+  src/retrieval/spectral_retrieval_methods.cpp
+  src/retrieval/synthetic_meshing.cpp
+  src/retrieval/synthetic_shapes.cpp
+  src/retrieval/baselines/depth_image_descriptor.cpp
+  src/retrieval/baselines/global_histograms.cpp
+  src/retrieval/baselines/gromov_hausdorff.cpp)
+add_library(pcl_isomatch::retrieval ALIAS pcl_isomatch_retrieval_library)
+set_target_properties(pcl_isomatch_retrieval_library PROPERTIES
+  OUTPUT_NAME pcl_isomatch_retrieval
+  EXPORT_NAME retrieval
+  # Installed, it finds pcl_isomatch beside it: a consumer's own RUNPATH does not serve the
+  # libraries its libraries need.
+  INSTALL_RPATH "$ORIGIN"
+  POSITION_INDEPENDENT_CODE ON
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_link_libraries(pcl_isomatch_retrieval_library PUBLIC pcl_isomatch PRIVATE pcl_io)
+pcl_isomatch_check_layering()
 
 if(PCL_ISOMATCH_BUILD_APPS)
   add_subdirectory(apps)

@@ -3,11 +3,11 @@
 #include "command_line.h"
 #include "signature_option_parsing.h"
 
-#include <pcl_isomatch/dissimilarity_matrix.h>
-#include <pcl_isomatch/retrieval.h>
+#include <pcl_isomatch/retrieval/dissimilarity_matrix.h>
+#include <pcl_isomatch/retrieval/retrieval.h>
+#include <pcl_isomatch/retrieval/synthetic_shapes.h>
 #include <pcl_isomatch/spectral_matching.h>
 #include <pcl_isomatch/surfel_sampling.h>
-#include <pcl_isomatch/synthetic_shapes.h>
 
 #include <pcl/console/time.h>
 #include <pcl/console/parse.h>

@@ -3,7 +3,7 @@
 
 #include "command_line.h"
 
-#include <pcl_isomatch/depth_image_descriptor.h>
+#include <pcl_isomatch/retrieval/baselines/depth_image_descriptor.h>
 #include <pcl_isomatch/surface_loading.h>
 
 #include <pcl/console/parse.h>

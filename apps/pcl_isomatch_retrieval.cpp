@@ -4,9 +4,9 @@
 #include "signature_option_parsing.h"
 
 #include <pcl_isomatch/atomic_file.h>
-#include <pcl_isomatch/collection_description.h>
-#include <pcl_isomatch/dissimilarity_matrix.h>
-#include <pcl_isomatch/retrieval_report.h>
+#include <pcl_isomatch/retrieval/collection_description.h>
+#include <pcl_isomatch/retrieval/dissimilarity_matrix.h>
+#include <pcl_isomatch/retrieval/retrieval_report.h>
 
 #include <pcl/console/parse.h>
 #include <pcl/console/print.h>

@@ -1,4 +1,4 @@
-#include <pcl_isomatch/synthetic_shapes.h>
+#include <pcl_isomatch/retrieval/synthetic_shapes.h>
 
 #include <pcl/console/time.h>
 #include <pcl/console/parse.h>

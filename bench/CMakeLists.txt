@@ -19,7 +19,7 @@ add_executable(pcl_isomatch_bench
   signature_benchmarks.cpp
   spectral_benchmarks.cpp)
 find_package(Boost REQUIRED)
-target_link_libraries(pcl_isomatch_bench PRIVATE pcl_isomatch pcl_io Boost::headers benchmark::benchmark)
+target_link_libraries(pcl_isomatch_bench PRIVATE pcl_isomatch::retrieval pcl_io Boost::headers benchmark::benchmark)
 # BM_BoostDijkstra times the tests' own Boost oracle (test/boost_dijkstra_oracle.h) as the peer.
 target_include_directories(pcl_isomatch_bench PRIVATE ${PROJECT_SOURCE_DIR}/test)
 target_compile_definitions(pcl_isomatch_bench PRIVATE
@@ -29,4 +29,4 @@ target_compile_definitions(pcl_isomatch_bench PRIVATE
 
 # The spectral signature's parameter study (bench/spectral_study.sh runs it).
 add_executable(pcl_isomatch_spectral_study spectral_parameter_study.cpp)
-target_link_libraries(pcl_isomatch_spectral_study PRIVATE pcl_isomatch pcl_io)
+target_link_libraries(pcl_isomatch_spectral_study PRIVATE pcl_isomatch::retrieval pcl_io)

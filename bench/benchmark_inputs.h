@@ -2,8 +2,8 @@
 
 #include "bench_options.h"
 
+#include <pcl_isomatch/retrieval/synthetic_shapes.h>
 #include <pcl_isomatch/signature_matrix.h>
-#include <pcl_isomatch/synthetic_shapes.h>
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>

@@ -1,8 +1,8 @@
 // BM_Retrieval: the all-against-all dissimilarity matrix of a collection, from cached signatures.
 #include "benchmark_cases.h"
 
-#include <pcl_isomatch/dissimilarity_matrix.h>
-#include <pcl_isomatch/retrieval.h>
+#include <pcl_isomatch/retrieval/dissimilarity_matrix.h>
+#include <pcl_isomatch/retrieval/retrieval.h>
 
 #include <benchmark/benchmark.h>
 

@@ -8,7 +8,8 @@
 // the signature's settings, not rounding between runs.
 #include <pcl_isomatch/atomic_file.h>
 #include <pcl_isomatch/linear_assignment.h>
-#include <pcl_isomatch/retrieval.h>
+#include <pcl_isomatch/retrieval/dissimilarity_matrix.h>
+#include <pcl_isomatch/retrieval/retrieval.h>
 #include <pcl_isomatch/spectral_descriptors.h>
 #include <pcl_isomatch/spectral_matching.h>
 #include <pcl_isomatch/spectral_signature.h>

@@ -1,9 +1,10 @@
-# Installs the library, headers, apps and a relocatable find_package(pcl_isomatch) config.
+# Installs the libraries, headers, apps and a relocatable find_package(pcl_isomatch) config, in
+# which the retrieval library is the optional component "retrieval" (pcl_isomatch::retrieval).
 include(CMakePackageConfigHelpers)
 
 set(PCL_ISOMATCH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/pcl_isomatch)
 
-install(TARGETS pcl_isomatch EXPORT pcl_isomatchTargets
+install(TARGETS pcl_isomatch pcl_isomatch_retrieval_library EXPORT pcl_isomatchTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,4 +1,3 @@
-#include <pcl_isomatch/dissimilarity_matrix.h>
 #include <pcl_isomatch/spectral_descriptors.h>
 #include <pcl_isomatch/spectral_matching.h>
 #include <pcl_isomatch/surface_area.h>
@@ -42,25 +41,12 @@ matchSpectralSignatures (const SpectralSignature &a, const SpectralSignature &b,
 }
 
 bool
-computeSpectralDissimilarityMatrix (const std::vector<SpectralSignature> &signatures,
-                                    const SpectralMatchingWeights &weights, int threads,
-                                    Eigen::MatrixXd &dissimilarity, std::string &error)
+spectralGlobalTerms (const SpectralSignature &a, const SpectralSignature &b, const SpectralMatchingWeights &weights,
+                     double &terms, std::string &error)
 {
-  std::vector<RowMajorMatrixXf> rows;
-  rows.reserve (signatures.size ());
-  for (const auto &signature : signatures)
-  {
-    if (!sameSpectrumLength (signature, signatures.front (), error))
-      return false;
-    rows.push_back (signature.rows);
-  }
-  if (!computeDissimilarityMatrix (rows, threads, dissimilarity, error))
+  if (!sameSpectrumLength (a, b, error))
     return false;
-  for (Eigen::Index i = 0; i < dissimilarity.rows (); ++i)
-    for (Eigen::Index j = 0; j < dissimilarity.cols (); ++j)
-      if (i != j)
-        dissimilarity (i, j) += globalTerms (signatures[static_cast<std::size_t> (i)],
-                                             signatures[static_cast<std::size_t> (j)], weights);
+  terms = globalTerms (a, b, weights);
   return true;
 }
 } // namespace isomatch

@@ -1,5 +1,6 @@
 # One GoogleTest executable per test_<stage>.cpp, each registered with CTest. The folders mirror
-# the targets: test/ the library, test/tools/ the tools' shared command-line code.
+# the targets: test/ the library, test/retrieval/ pcl_isomatch_retrieval, test/tools/ the tools'
+# shared command-line code.
 find_package(GTest REQUIRED)
 # Boost.Graph's Dijkstra is the shortest-path tests' oracle (boost_dijkstra_oracle.h).
 find_package(Boost REQUIRED)
@@ -23,6 +24,7 @@ endfunction()
 
 find_package(lemon QUIET)
 pcl_isomatch_add_tests(. pcl_isomatch)
+pcl_isomatch_add_tests(retrieval pcl_isomatch::retrieval)
 # The tools' shared command-line code is built with the tools.
 if(PCL_ISOMATCH_BUILD_APPS)
   pcl_isomatch_add_tests(tools pcl_isomatch_tools)

@@ -1,7 +1,7 @@
 #include "laplacian_test_surfaces.h"
+#include "sampled_meshes.h"
 #include "temporary_folder.h"
 
-#include <pcl_isomatch/retrieval_methods.h>
 #include <pcl_isomatch/spectral_matching.h>
 #include <pcl_isomatch/spectral_signature.h>
 #include <pcl_isomatch/surfel_sampling.h>
@@ -11,48 +11,8 @@
 #include <filesystem>
 
 using namespace pcl::isomatch;
-using laplacian_test::rolledSheet;
 
-namespace
-{
-struct SampledMesh
-{
-  pcl::PointCloud<pcl::PointNormal>::Ptr points;
-  pcl::PolygonMesh::ConstPtr mesh;
-  double area = 0.0;
-};
-
-SampledMesh
-sample (const pcl::PolygonMesh &mesh)
-{
-  SurfelSampling sampling;
-  SampledMesh sampled{pcl::PointCloud<pcl::PointNormal>::Ptr (new pcl::PointCloud<pcl::PointNormal>),
-                      std::make_shared<pcl::PolygonMesh> (mesh), 0.0};
-  sampling.setInputMesh (sampled.mesh);
-  sampling.setNumberOfSamples (4000);
-  EXPECT_TRUE (sampling.compute (*sampled.points));
-  sampled.area = sampling.getSurfaceArea ();
-  return sampled;
-}
-
-SpectralSignature
-signatureOf (const SampledMesh &sampled, const SpectralSignatureParameters &parameters = SpectralSignatureParameters ())
-{
-  SpectralSignature signature;
-  std::string error;
-  EXPECT_TRUE (computeSpectralSignature (sampled.points, sampled.mesh, sampled.area, parameters, signature, error))
-      << error;
-  return signature;
-}
-
-// The three sheets of the retrieval methods' test: flat, rolled (its class) and a square.
-std::vector<SampledMesh>
-threeSheets ()
-{
-  return {sample (rolledSheet (2.0, 1.0, 0.0)), sample (rolledSheet (2.0, 1.0, 2.1)),
-          sample (rolledSheet (std::sqrt (2.0), std::sqrt (2.0), 0.0))};
-}
-} // namespace
+using namespace sampled_meshes;
 
 TEST (SpectralSignature, HasOneNormalisedHeatKernelRowPerReferencePointAndTheSpectrum)
 {
@@ -70,58 +30,6 @@ TEST (SpectralSignature, HasOneNormalisedHeatKernelRowPerReferencePointAndTheSpe
   EXPECT_LT (signature.spectrum (19), 2.0 * 4.0 * M_PI * 20);
   // The rolled grid is a polyhedron inscribed in the cylinder, a little smaller than 2.
   EXPECT_NEAR (signature.area, 2.0, 1e-3);
-}
-
-// The apps and the library share this code path, and the retrieval method's descriptor is the
-// same signature packed: the same surface gives the same values either way.
-TEST (SpectralSignature, EqualsTheRetrievalMethodsDescriptorForTheSameSettings)
-{
-  const SampledMesh sampled = sample (rolledSheet (2.0, 1.0, 2.1));
-  const SignatureOptions options;
-  std::string error;
-  const auto method = makeRetrievalMethod ("spectral", options, error);
-  ASSERT_TRUE (method) << error;
-  RowMajorMatrixXf descriptor;
-  ASSERT_TRUE (method->describe ({sampled.points, sampled.area, nullptr, sampled.mesh, nullptr}, descriptor, error))
-      << error;
-  const RowMajorMatrixXf library = packSpectralSignature (signatureOf (sampled, options.spectral));
-  ASSERT_EQ (descriptor.rows (), library.rows ());
-  ASSERT_EQ (descriptor.cols (), library.cols ());
-  EXPECT_EQ (descriptor, library);
-}
-
-TEST (SpectralSignature, MatchingEqualsTheDissimilarityMatrixAndTheRetrievalMethod)
-{
-  const std::vector<SampledMesh> sheets = threeSheets ();
-  std::vector<SpectralSignature> signatures;
-  std::vector<RowMajorMatrixXf> descriptors;
-  for (const auto &sheet : sheets)
-  {
-    signatures.push_back (signatureOf (sheet));
-    descriptors.push_back (packSpectralSignature (signatures.back ()));
-  }
-  std::string error;
-  for (const std::string name : {"spectral", "spectral_size"})
-  {
-    const SpectralMatchingWeights weights =
-        name == "spectral" ? SpectralMatchingWeights () : sizeKeptSpectralWeights ();
-    Eigen::MatrixXd matrix, from_method;
-    ASSERT_TRUE (computeSpectralDissimilarityMatrix (signatures, weights, 2, matrix, error)) << error;
-    const auto method = makeRetrievalMethod (name, SignatureOptions (), error);
-    ASSERT_TRUE (method && method->dissimilarityMatrix (descriptors, 1, from_method, error)) << error;
-    EXPECT_EQ (matrix, from_method) << name;
-    for (std::size_t i = 0; i < signatures.size (); ++i)
-      for (std::size_t j = 0; j < signatures.size (); ++j)
-      {
-        SpectralMatch match;
-        ASSERT_TRUE (matchSpectralSignatures (signatures[i], signatures[j], weights, match, error)) << error;
-        EXPECT_EQ (match.dissimilarity, i == j ? 0.0 : matrix (i, j)) << name << " " << i << ", " << j;
-        EXPECT_DOUBLE_EQ (match.dissimilarity, match.rows.dissimilarity + weights.spectrum * match.spectrum_distance +
-                                                   weights.size * match.size_difference);
-      }
-    // The rolled sheet is nearer its flat sheet than the square of the same area is.
-    EXPECT_LT (matrix (0, 1), matrix (0, 2)) << name;
-  }
 }
 
 TEST (SpectralSignature, DefaultMatchingIgnoresScaleAndTheSizeKeptOneDoesNot)

@@ -57,12 +57,12 @@ bool
 matchSpectralSignatures (const SpectralSignature &a, const SpectralSignature &b, const SpectralMatchingWeights &weights,
                          SpectralMatch &match, std::string &error);
 
-/** \brief The all-against-all dissimilarity of spectral signatures, each entry what
-  * matchSpectralSignatures gives (symmetric, zero diagonal), on \a threads threads (0 = all
-  * cores), the same for any thread count. */
+/** \brief The part of the spectral dissimilarity that the rows' matching does not give:
+  * weights.spectrum × the ShapeDNA distance + weights.size × the size difference.
+  * \return false, with one line in \a error, when the spectra differ in length or an area is missing
+  */
 bool
-computeSpectralDissimilarityMatrix (const std::vector<SpectralSignature> &signatures,
-                                    const SpectralMatchingWeights &weights, int threads,
-                                    Eigen::MatrixXd &dissimilarity, std::string &error);
+spectralGlobalTerms (const SpectralSignature &a, const SpectralSignature &b, const SpectralMatchingWeights &weights,
+                     double &terms, std::string &error);
 } // namespace isomatch
 } // namespace pcl

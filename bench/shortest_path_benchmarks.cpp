@@ -6,10 +6,11 @@
 #include "benchmark_cases.h"
 #include "boost_dijkstra_oracle.h"
 
-#include <pcl_isomatch/batched_shortest_paths.h>
+#include "../src/batched_shortest_paths.h"
+
+#include <pcl_isomatch/detail/shortest_path_search.h>
 #include <pcl_isomatch/esig_estimation.h>
 #include <pcl_isomatch/geodesic_fps.h>
-#include <pcl_isomatch/shortest_path_search.h>
 #include <pcl_isomatch/signature_pipeline.h>
 
 #include <benchmark/benchmark.h>

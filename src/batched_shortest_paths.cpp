@@ -1,4 +1,4 @@
-#include <pcl_isomatch/batched_shortest_paths.h>
+#include "batched_shortest_paths.h"
 
 #include "sweep_kernels.h"
 

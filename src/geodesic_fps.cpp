@@ -1,7 +1,8 @@
-#include <pcl_isomatch/batched_shortest_paths.h>
+#include <pcl_isomatch/detail/huge_pages.h>
+#include <pcl_isomatch/detail/shortest_path_search.h>
 #include <pcl_isomatch/geodesic_fps.h>
-#include <pcl_isomatch/huge_pages.h>
-#include <pcl_isomatch/shortest_path_search.h>
+
+#include "batched_shortest_paths.h"
 
 #include <pcl/console/print.h>
 

@@ -1,6 +1,6 @@
+#include <pcl_isomatch/detail/huge_pages.h>
+#include <pcl_isomatch/detail/shortest_path_search.h>
 #include <pcl_isomatch/geodesic_graph.h>
-#include <pcl_isomatch/huge_pages.h>
-#include <pcl_isomatch/shortest_path_search.h>
 
 #include <pcl/console/print.h>
 

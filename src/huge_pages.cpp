@@ -1,4 +1,4 @@
-#include <pcl_isomatch/huge_pages.h>
+#include <pcl_isomatch/detail/huge_pages.h>
 
 #include <cstdint>
 

@@ -1,6 +1,6 @@
 #include <pcl_isomatch/atomic_file.h>
-#include <pcl_isomatch/mesh_io.h>
 #include <pcl_isomatch/file_extension.h>
+#include <pcl_isomatch/mesh_io.h>
 
 #include "io_support.h"
 #include "point_fields.h"

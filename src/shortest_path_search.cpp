@@ -1,4 +1,4 @@
-#include <pcl_isomatch/shortest_path_search.h>
+#include <pcl_isomatch/detail/shortest_path_search.h>
 
 #include <pcl/console/print.h>
 

@@ -1,8 +1,8 @@
+#include <pcl_isomatch/file_extension.h>
 #include <pcl_isomatch/mesh_io.h>
 #include <pcl_isomatch/signature_pipeline.h>
 #include <pcl_isomatch/surface_loading.h>
 #include <pcl_isomatch/surfel_sampling.h>
-#include <pcl_isomatch/file_extension.h>
 
 #include "io_support.h"
 #include "pcd_reading.h"

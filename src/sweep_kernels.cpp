@@ -1,6 +1,6 @@
 #include "sweep_kernels.h"
 
-#include <pcl_isomatch/huge_pages.h>
+#include <pcl_isomatch/detail/huge_pages.h>
 
 #include <algorithm>
 #include <cstring>

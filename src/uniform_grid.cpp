@@ -1,4 +1,4 @@
-#include <pcl_isomatch/uniform_grid.h>
+#include <pcl_isomatch/detail/uniform_grid.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include <pcl_isomatch/indexed_heap.h>
+#include <pcl_isomatch/detail/indexed_heap.h>
 
 #include <gtest/gtest.h>
 

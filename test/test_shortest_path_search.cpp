@@ -2,11 +2,11 @@
 #include "instruction_set_test.h"
 #include "sampled_surfaces.h"
 
+#include "../src/batched_shortest_paths.h"
 #include "../src/sweep_kernels.h"
 
-#include <pcl_isomatch/batched_shortest_paths.h>
+#include <pcl_isomatch/detail/shortest_path_search.h>
 #include <pcl_isomatch/esig_estimation.h>
-#include <pcl_isomatch/shortest_path_search.h>
 
 #include <gtest/gtest.h>
 

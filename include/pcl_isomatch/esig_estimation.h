@@ -1,8 +1,8 @@
 #pragma once
 
+#include <pcl_isomatch/detail/thread_count.h>
+#include <pcl_isomatch/detail/uniform_grid.h>
 #include <pcl_isomatch/geodesic_graph.h>
-#include <pcl_isomatch/thread_count.h>
-#include <pcl_isomatch/uniform_grid.h>
 
 #include <pcl/pcl_base.h>
 #include <pcl/point_cloud.h>

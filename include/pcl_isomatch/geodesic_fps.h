@@ -1,9 +1,9 @@
 #pragma once
 
+#include <pcl_isomatch/detail/shortest_path_search.h>
+#include <pcl_isomatch/detail/thread_count.h>
 #include <pcl_isomatch/geodesic_graph.h>
 #include <pcl_isomatch/row_major_matrix.h>
-#include <pcl_isomatch/shortest_path_search.h>
-#include <pcl_isomatch/thread_count.h>
 
 #include <pcl/types.h>
 

@@ -1,7 +1,7 @@
 #pragma once
 
-#include <pcl_isomatch/signature_options.h>
 #include <pcl_isomatch/signature_matrix.h>
+#include <pcl_isomatch/signature_options.h>
 #include <pcl_isomatch/spectral_signature.h>
 
 #include <string>

@@ -1,7 +1,7 @@
 #include <pcl_isomatch/atomic_file.h>
+#include <pcl_isomatch/detail/thread_count.h>
 #include <pcl_isomatch/retrieval/dissimilarity_matrix.h>
 #include <pcl_isomatch/signature_matching.h>
-#include <pcl_isomatch/thread_count.h>
 
 #include <algorithm>
 #include <fstream>

@@ -1,8 +1,8 @@
 #pragma once
 
+#include <pcl_isomatch/detail/huge_pages.h>
+#include <pcl_isomatch/detail/uniform_grid.h>
 #include <pcl_isomatch/esig_estimation.h>
-#include <pcl_isomatch/huge_pages.h>
-#include <pcl_isomatch/uniform_grid.h>
 
 #include <pcl/common/point_tests.h>
 #include <pcl/console/print.h>

@@ -1,7 +1,7 @@
 #pragma once
 
+#include <pcl_isomatch/detail/uniform_grid.h>
 #include <pcl_isomatch/poisson_disk_thinning.h>
-#include <pcl_isomatch/uniform_grid.h>
 
 #include <pcl/common/point_tests.h>
 #include <pcl/console/print.h>

@@ -1,7 +1,7 @@
 #pragma once
 
+#include <pcl_isomatch/detail/indexed_heap.h>
 #include <pcl_isomatch/geodesic_graph.h>
-#include <pcl_isomatch/indexed_heap.h>
 
 #include <cstddef>
 #include <cstdint>

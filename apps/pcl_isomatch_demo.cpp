@@ -9,9 +9,9 @@
 #include <pcl_isomatch/spectral_matching.h>
 #include <pcl_isomatch/surfel_sampling.h>
 
-#include <pcl/console/time.h>
 #include <pcl/console/parse.h>
 #include <pcl/console/print.h>
+#include <pcl/console/time.h>
 
 #include <omp.h>
 
@@ -31,8 +31,12 @@ printHelp (const char *program)
   print_info ("  dissimilarity matrix, prints NN / FT / ST and writes OUT_DIR/dissimilarity.csv.\n");
   print_info ("  where options are:\n");
   print_info ("  collection:\n");
-  print_info ("    -members X    = members per class (default: "); print_value ("%d", collection.members_per_class); print_info (")\n");
-  print_info ("    -shape_seed X = seed of the poses, rigid motions and scales (default: "); print_value ("%u", collection.seed); print_info (")\n");
+  print_info ("    -members X    = members per class (default: ");
+  print_value ("%d", collection.members_per_class);
+  print_info (")\n");
+  print_info ("    -shape_seed X = seed of the poses, rigid motions and scales (default: ");
+  print_value ("%u", collection.seed);
+  print_info (")\n");
   pcl::isomatch::printSignatureMethodHelp ();
   pcl::isomatch::printSignatureOptionsHelp ();
 }
@@ -40,7 +44,9 @@ printHelp (const char *program)
 void
 printScore (const char *name, double fraction)
 {
-  print_info ("%s: ", name); print_value ("%.1f", 100.0 * fraction); print_info (" %%\n");
+  print_info ("%s: ", name);
+  print_value ("%.1f", 100.0 * fraction);
+  print_info (" %%\n");
 }
 } // namespace
 
@@ -90,9 +96,11 @@ main (int argc, char **argv)
   const auto shapes = pcl::isomatch::makeSyntheticCollection (collection_options);
   pcl::console::TicToc signing;
   signing.tic ();
-  print_info ("Generated "); print_value ("%zu", shapes.size ()); print_info (" shapes in ");
-  print_value ("%.3f", total.toc () / 1000.0); print_info (" s; %s\n",
-              pcl::isomatch::describeSignatureMethod (options).c_str ());
+  print_info ("Generated ");
+  print_value ("%zu", shapes.size ());
+  print_info (" shapes in ");
+  print_value ("%.3f", total.toc () / 1000.0);
+  print_info (" s; %s\n", pcl::isomatch::describeSignatureMethod (options).c_str ());
 
   // Shapes are independent: one per thread, each signature itself single-threaded. The results
   // do not depend on the thread count, only the wall time does.
@@ -113,7 +121,7 @@ main (int argc, char **argv)
   double sampling_seconds = 0, esig_seconds = 0, fps_seconds = 0, histogram_seconds = 0, eigenpair_seconds = 0;
   std::size_t done = 0;
   bool failed = false;
-#pragma omp parallel for num_threads (shape_threads) schedule (dynamic, 1) reduction (+ : sampling_seconds)
+#pragma omp parallel for num_threads(shape_threads) schedule(dynamic, 1) reduction(+ : sampling_seconds)
   for (std::ptrdiff_t s = 0; s < static_cast<std::ptrdiff_t> (shapes.size ()); ++s)
   {
     const auto &shape = shapes[static_cast<std::size_t> (s)];
@@ -138,7 +146,7 @@ main (int argc, char **argv)
                   : pcl::isomatch::computeSignature (surface, per_shape, result, shape_error));
     if (shape_error.empty () && !computed)
       shape_error = "cannot compute the signature of synthetic shape '" + shape.name + "': " + shape_error;
-#pragma omp critical (pcl_isomatch_demo_progress)
+#pragma omp critical(pcl_isomatch_demo_progress)
     {
       if (!shape_error.empty ())
       {
@@ -147,7 +155,8 @@ main (int argc, char **argv)
       }
       else
       {
-        print_info ("  [%2zu/%zu] ", ++done, shapes.size ()); print_value ("%-10s", shape.name.c_str ());
+        print_info ("  [%2zu/%zu] ", ++done, shapes.size ());
+        print_value ("%-10s", shape.name.c_str ());
         if (spectral)
         {
           esig_seconds += spectral_result.reference_seconds;
@@ -172,19 +181,30 @@ main (int argc, char **argv)
     print_error ("%s\n", error.c_str ());
     return 1;
   }
-  print_info ("Signatures: "); print_value ("%.2f", signing.toc () / 1000.0);
-  print_info (" s on "); print_value ("%d", shape_threads); print_info (" threads\n");
-  print_info ("Stage times summed over shapes: sampling "); print_value ("%.2f", sampling_seconds);
+  print_info ("Signatures: ");
+  print_value ("%.2f", signing.toc () / 1000.0);
+  print_info (" s on ");
+  print_value ("%d", shape_threads);
+  print_info (" threads\n");
+  print_info ("Stage times summed over shapes: sampling ");
+  print_value ("%.2f", sampling_seconds);
   if (spectral)
   {
-    print_info (" s, eSIG + FPS "); print_value ("%.2f", esig_seconds);
-    print_info (" s, Laplacian + eigenpairs "); print_value ("%.2f", eigenpair_seconds); print_info (" s\n");
+    print_info (" s, eSIG + FPS ");
+    print_value ("%.2f", esig_seconds);
+    print_info (" s, Laplacian + eigenpairs ");
+    print_value ("%.2f", eigenpair_seconds);
+    print_info (" s\n");
   }
   else
   {
-    print_info (" s, eSIG "); print_value ("%.2f", esig_seconds);
-    print_info (" s, FPS + GDM "); print_value ("%.2f", fps_seconds);
-    print_info (" s, histograms "); print_value ("%.3f", histogram_seconds); print_info (" s\n");
+    print_info (" s, eSIG ");
+    print_value ("%.2f", esig_seconds);
+    print_info (" s, FPS + GDM ");
+    print_value ("%.2f", fps_seconds);
+    print_info (" s, histograms ");
+    print_value ("%.3f", histogram_seconds);
+    print_info (" s\n");
   }
 
   pcl::console::TicToc matching;
@@ -193,17 +213,20 @@ main (int argc, char **argv)
   const auto weights = options.method == pcl::isomatch::SignatureMethod::SPECTRAL_SIZE
                            ? pcl::isomatch::sizeKeptSpectralWeights ()
                            : pcl::isomatch::SpectralMatchingWeights ();
-  if (!(spectral ? pcl::isomatch::computeSpectralDissimilarityMatrix (spectral_signatures, weights,
-                                                                      options.signature.threads, dissimilarity, error)
-                 : pcl::isomatch::computeDissimilarityMatrix (signatures, options.signature.threads, dissimilarity,
-                                                              error)))
+  if (!(spectral
+            ? pcl::isomatch::computeSpectralDissimilarityMatrix (spectral_signatures, weights,
+                                                                 options.signature.threads, dissimilarity, error)
+            : pcl::isomatch::computeDissimilarityMatrix (signatures, options.signature.threads, dissimilarity, error)))
   {
     print_error ("%s\n", error.c_str ());
     return 1;
   }
   const std::size_t pairs = shapes.size () * (shapes.size () - 1) / 2;
-  print_info ("Dissimilarity matrix: "); print_value ("%zu", pairs); print_info (" matches in ");
-  print_value ("%.3f", matching.toc () / 1000.0); print_info (" s\n");
+  print_info ("Dissimilarity matrix: ");
+  print_value ("%zu", pairs);
+  print_info (" matches in ");
+  print_value ("%.3f", matching.toc () / 1000.0);
+  print_info (" s\n");
 
   const std::string matrix_path = (std::filesystem::path (out_dir) / "dissimilarity.csv").string ();
   if (!pcl::isomatch::saveDissimilarityMatrix (matrix_path, dissimilarity, names, error))
@@ -220,9 +243,10 @@ main (int argc, char **argv)
   printScore ("P50", scores.p50);
   printScore ("P100", scores.p100);
   for (const auto &[class_name, class_scores] : scores.per_class)
-    print_info ("  %-10s NN %5.1f  FT %5.1f  ST %5.1f\n", class_name.c_str (),
-                100.0 * class_scores.nearest_neighbour, 100.0 * class_scores.first_tier,
-                100.0 * class_scores.second_tier);
-  print_info ("Total time: "); print_value ("%.2f", total.toc () / 1000.0); print_info (" s\n");
+    print_info ("  %-10s NN %5.1f  FT %5.1f  ST %5.1f\n", class_name.c_str (), 100.0 * class_scores.nearest_neighbour,
+                100.0 * class_scores.first_tier, 100.0 * class_scores.second_tier);
+  print_info ("Total time: ");
+  print_value ("%.2f", total.toc () / 1000.0);
+  print_info (" s\n");
   return 0;
 }

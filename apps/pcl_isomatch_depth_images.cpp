@@ -66,8 +66,11 @@ main (int argc, char **argv)
     print_error ("%s\n", error.c_str ());
     return 1;
   }
-  print_info ("Loaded "); print_value ("%zu", surface.size ()); print_info (" surfels in ");
-  print_value ("%.0f", timer.toc ()); print_info (" ms\n");
+  print_info ("Loaded ");
+  print_value ("%zu", surface.size ());
+  print_info (" surfels in ");
+  print_value ("%.0f", timer.toc ());
+  print_info (" ms\n");
   timer.tic ();
   pcl::isomatch::RowMajorMatrixXf descriptor;
   pcl::isomatch::DepthImages images;
@@ -77,7 +80,10 @@ main (int argc, char **argv)
     print_error ("%s\n", error.c_str ());
     return 1;
   }
-  print_info ("Rendered and wrote 6 depth images "); print_value ("%s_*.png", files[1].c_str ());
-  print_info (" in "); print_value ("%.0f", timer.toc ()); print_info (" ms\n");
+  print_info ("Rendered and wrote 6 depth images ");
+  print_value ("%s_*.png", files[1].c_str ());
+  print_info (" in ");
+  print_value ("%.0f", timer.toc ());
+  print_info (" ms\n");
   return 0;
 }

@@ -7,9 +7,9 @@
 #include <pcl_isomatch/signature_source.h>
 #include <pcl_isomatch/spectral_matching.h>
 
-#include <pcl/console/time.h>
 #include <pcl/console/parse.h>
 #include <pcl/console/print.h>
+#include <pcl/console/time.h>
 
 #include <fstream>
 
@@ -37,29 +37,43 @@ printSource (const std::string &path, const pcl::isomatch::SignatureSourceReport
   print_info ("%s: ", path.c_str ());
   if (report.from_signature_file)
   {
-    print_info ("signature file, "); print_value ("%ld", static_cast<long> (signature.rows ()));
-    print_info (" × "); print_value ("%ld", static_cast<long> (signature.cols ())); print_info ("\n");
+    print_info ("signature file, ");
+    print_value ("%ld", static_cast<long> (signature.rows ()));
+    print_info (" × ");
+    print_value ("%ld", static_cast<long> (signature.cols ()));
+    print_info ("\n");
     return;
   }
-  print_info ("load "); print_value ("%.3f", report.surface.load_seconds);
+  print_info ("load ");
+  print_value ("%.3f", report.surface.load_seconds);
   if (report.surface.from_mesh)
   {
-    print_info (" s, sample "); print_value ("%zu", report.surface_points);
-    print_info (" surfels "); print_value ("%.3f", report.surface.sampling_seconds);
+    print_info (" s, sample ");
+    print_value ("%zu", report.surface_points);
+    print_info (" surfels ");
+    print_value ("%.3f", report.surface.sampling_seconds);
   }
   else if (report.surface.normals_seconds > 0)
   {
-    print_info (" s, normals "); print_value ("%.3f", report.surface.normals_seconds);
+    print_info (" s, normals ");
+    print_value ("%.3f", report.surface.normals_seconds);
   }
   if (report.eigenpair_seconds > 0)
   {
-    print_info (" s, eSIG + reference points "); print_value ("%.3f", report.reference_seconds);
-    print_info (" s, Laplacian + eigenpairs "); print_value ("%.3f", report.eigenpair_seconds); print_info (" s\n");
+    print_info (" s, eSIG + reference points ");
+    print_value ("%.3f", report.reference_seconds);
+    print_info (" s, Laplacian + eigenpairs ");
+    print_value ("%.3f", report.eigenpair_seconds);
+    print_info (" s\n");
     return;
   }
-  print_info (" s, eSIG "); print_value ("%.3f", report.esig_seconds);
-  print_info (" s, FPS + GDM "); print_value ("%.3f", report.fps_seconds);
-  print_info (" s, histograms "); print_value ("%.3f", report.histogram_seconds); print_info (" s\n");
+  print_info (" s, eSIG ");
+  print_value ("%.3f", report.esig_seconds);
+  print_info (" s, FPS + GDM ");
+  print_value ("%.3f", report.fps_seconds);
+  print_info (" s, histograms ");
+  print_value ("%.3f", report.histogram_seconds);
+  print_info (" s\n");
 }
 
 bool
@@ -100,11 +114,17 @@ matchFiles (const std::vector<std::string> &files, const pcl::isomatch::Signatur
     if (!pcl::isomatch::matchSpectralSignatures (spectral_signatures[0], spectral_signatures[1], weights,
                                                  spectral_match, error))
       return cannotMatch (files, error);
-    print_info ("Terms: heat kernel rows (δh) "); print_value ("%.6g", spectral_match.rows.dissimilarity);
-    print_info (", ShapeDNA distance "); print_value ("%.6g", spectral_match.spectrum_distance);
-    print_info (" × "); print_value ("%g", weights.spectrum);
-    print_info (", |ln size ratio| "); print_value ("%.6g", spectral_match.size_difference);
-    print_info (" × "); print_value ("%g", weights.size); print_info ("\n");
+    print_info ("Terms: heat kernel rows (δh) ");
+    print_value ("%.6g", spectral_match.rows.dissimilarity);
+    print_info (", ShapeDNA distance ");
+    print_value ("%.6g", spectral_match.spectrum_distance);
+    print_info (" × ");
+    print_value ("%g", weights.spectrum);
+    print_info (", |ln size ratio| ");
+    print_value ("%.6g", spectral_match.size_difference);
+    print_info (" × ");
+    print_value ("%g", weights.size);
+    print_info ("\n");
     match = spectral_match.rows;
     dissimilarity = spectral_match.dissimilarity;
   }
@@ -114,7 +134,8 @@ matchFiles (const std::vector<std::string> &files, const pcl::isomatch::Signatur
       return cannotMatch (files, error);
     dissimilarity = match.dissimilarity;
   }
-  print_info ("Matching (χ² costs + exact assignment): "); print_value ("%.3f", matching.toc ());
+  print_info ("Matching (χ² costs + exact assignment): ");
+  print_value ("%.3f", matching.toc ());
   print_info (" ms\n");
   return true;
 }
@@ -139,7 +160,8 @@ saveCorrespondences (const std::string &path, const pcl::isomatch::SignatureMatc
 int
 main (int argc, char **argv)
 {
-  print_info ("Match two surfaces isometry-invariantly (Ruggeri & Saupe 2008). For more information, use: %s -h\n", argv[0]);
+  print_info ("Match two surfaces isometry-invariantly (Ruggeri & Saupe 2008). For more information, use: %s -h\n",
+              argv[0]);
   if (find_switch (argc, argv, "-h"))
   {
     printHelp (argv[0]);

@@ -83,7 +83,8 @@ printHelp (const char *program)
   print_info ("  the cache when started again with the same options.\n");
   print_info ("  where options are:\n");
   print_info ("    -methods X    = comma-separated methods among %s (default: ", names.c_str ());
-  print_value ("%s", kDefaultMethods); print_info ("; spectral_size where all shapes share a unit of length, fps the paper's\n");
+  print_value ("%s", kDefaultMethods);
+  print_info ("; spectral_size where all shapes share a unit of length, fps the paper's\n");
   print_info ("                    method with its surface-histogram rows)\n");
   print_info ("    -labels X     = a CSV of name,class lines instead of the file names' classes\n");
   print_info ("    -cache X      = the descriptor cache folder, shareable between runs (default: OUT_DIR/cache)\n");
@@ -111,7 +112,8 @@ showProgress (std::size_t done, std::size_t total)
   const int filled = static_cast<int> (width * done / std::max<std::size_t> (total, 1));
   if (terminal)
   {
-    std::fprintf (stderr, "\r  [%-*s] %zu/%zu shapes", width, std::string (static_cast<std::size_t> (filled), '#').c_str (), done, total);
+    std::fprintf (stderr, "\r  [%-*s] %zu/%zu shapes", width,
+                  std::string (static_cast<std::size_t> (filled), '#').c_str (), done, total);
     if (done == total)
       std::fprintf (stderr, "\n");
   }
@@ -124,7 +126,8 @@ showProgress (std::size_t done, std::size_t total)
 int
 main (int argc, char **argv)
 {
-  print_info ("Retrieval over a collection (Ruggeri & Saupe 2008, Table 1). For more information, use: %s -h\n", argv[0]);
+  print_info ("Retrieval over a collection (Ruggeri & Saupe 2008, Table 1). For more information, use: %s -h\n",
+              argv[0]);
   if (find_switch (argc, argv, "-h"))
   {
     printHelp (argv[0]);
@@ -184,8 +187,11 @@ main (int argc, char **argv)
   // A run killed midway may have left temporary files of its outputs; the cache cleans its own.
   pcl::isomatch::removeStaleTemporaries (out_dir);
   installStopHandler ();
-  print_info ("Collection: "); print_value ("%zu", entries.size ()); print_info (" shapes in ");
-  print_value ("%s", collection_dir.c_str ()); print_info ("; %s\n", pcl::isomatch::describeSignatureOptions (options).c_str ());
+  print_info ("Collection: ");
+  print_value ("%zu", entries.size ());
+  print_info (" shapes in ");
+  print_value ("%s", collection_dir.c_str ());
+  print_info ("; %s\n", pcl::isomatch::describeSignatureOptions (options).c_str ());
   // Some methods use their own N (memoli05: 128 points, hamza03 and g2: 1024): each says its own.
   for (const auto &method : methods)
     print_info ("  %s\n", method->describeParameters ().c_str ());
@@ -195,20 +201,25 @@ main (int argc, char **argv)
   describing.tic ();
   pcl::isomatch::CollectionDescriptors described;
   const auto interrupted = [] { return stop_requested.load (); };
-  if (!pcl::isomatch::describeCollection (entries, methods, options, cache_dir, options.signature.threads,
-                                          showProgress, interrupted, described, error))
+  if (!pcl::isomatch::describeCollection (entries, methods, options, cache_dir, options.signature.threads, showProgress,
+                                          interrupted, described, error))
   {
     print_error ("%s\n", error.c_str ());
     return described.interrupted ? kInterruptedStatus : 1;
   }
   const auto stopBeforeResults = [&cache_dir] {
     print_error ("interrupted before the results were written; every descriptor is in the cache '%s', "
-                 "run again to finish\n", cache_dir.c_str ());
+                 "run again to finish\n",
+                 cache_dir.c_str ());
     return kInterruptedStatus;
   };
-  print_info ("Descriptors: "); print_value ("%zu", described.computed); print_info (" computed, ");
-  print_value ("%zu", described.cached); print_info (" from the cache, in ");
-  print_value ("%.2f", describing.toc () / 1000.0); print_info (" s\n");
+  print_info ("Descriptors: ");
+  print_value ("%zu", described.computed);
+  print_info (" computed, ");
+  print_value ("%zu", described.cached);
+  print_info (" from the cache, in ");
+  print_value ("%.2f", describing.toc () / 1000.0);
+  print_info (" s\n");
 
   std::vector<std::string> names, labels;
   for (const auto &entry : entries)
@@ -230,10 +241,11 @@ main (int argc, char **argv)
       return 1;
     }
     const double matrix_seconds = matching.toc () / 1000.0;
-    pcl::isomatch::MethodScores row{methods[m]->getName (), methods[m]->getTitle (), {},
-                                    described.describe_seconds[m], matrix_seconds};
+    pcl::isomatch::MethodScores row{
+        methods[m]->getName (), methods[m]->getTitle (), {}, described.describe_seconds[m], matrix_seconds};
     if (!pcl::isomatch::evaluateRetrieval (dissimilarity, labels, row.scores, error) ||
-        !pcl::isomatch::saveDissimilarityMatrix (out ("dissimilarity_" + row.name + ".csv"), dissimilarity, names, error) ||
+        !pcl::isomatch::saveDissimilarityMatrix (out ("dissimilarity_" + row.name + ".csv"), dissimilarity, names,
+                                                 error) ||
         !pcl::isomatch::saveDissimilarityImage (out ("dissimilarity_" + row.name + ".png"), dissimilarity, labels,
                                                 std::max (1, 600 / static_cast<int> (entries.size ())), error))
     {
@@ -257,7 +269,9 @@ main (int argc, char **argv)
     return 1;
   }
   print_info ("Wrote metrics.csv, per_class.csv, timings.csv, dissimilarity_*.csv/.png and precision_recall.svg to ");
-  print_value ("%s", out_dir.c_str ()); print_info ("; peak memory ");
-  print_value ("%.0f", peakMemoryMegabytes ()); print_info (" MB\n");
+  print_value ("%s", out_dir.c_str ());
+  print_info ("; peak memory ");
+  print_value ("%.0f", peakMemoryMegabytes ());
+  print_info (" MB\n");
   return 0;
 }

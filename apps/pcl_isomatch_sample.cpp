@@ -73,8 +73,7 @@ main (int argc, char **argv)
   }
   if (files.size () != 2)
   {
-    print_error ("expected 2 file names (input mesh, output cloud), got %zu; see %s -h\n",
-                 files.size (), argv[0]);
+    print_error ("expected 2 file names (input mesh, output cloud), got %zu; see %s -h\n", files.size (), argv[0]);
     return 1;
   }
   const std::string &input = files[0], &output = files[1];
@@ -117,7 +116,8 @@ main (int argc, char **argv)
   {
     print_info ("\n");
     print_error ("cannot sample mesh '%s': its total area is zero (every face is degenerate); "
-                 "give a mesh with area\n", input.c_str ());
+                 "give a mesh with area\n",
+                 input.c_str ());
     return 1;
   }
   print_info ("[done, ");

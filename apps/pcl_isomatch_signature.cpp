@@ -6,9 +6,9 @@
 #include <pcl_isomatch/file_extension.h>
 #include <pcl_isomatch/spectral_signature.h>
 
-#include <pcl/console/time.h>
 #include <pcl/console/parse.h>
 #include <pcl/console/print.h>
+#include <pcl/console/time.h>
 #include <pcl/io/pcd_io.h>
 
 #include <cstdio>
@@ -44,8 +44,7 @@ colourReferencePoints (const pcl::PointCloud<pcl::PointNormal> &surface,
     const auto &p = surface[static_cast<std::size_t> (reference_indices[order])];
     const float t = static_cast<float> (order) / last;
     coloured.push_back (pcl::PointXYZRGB (p.x, p.y, p.z, static_cast<std::uint8_t> (255.f * (1.f - t)),
-                                          static_cast<std::uint8_t> (64),
-                                          static_cast<std::uint8_t> (255.f * t)));
+                                          static_cast<std::uint8_t> (64), static_cast<std::uint8_t> (255.f * t)));
   }
   return coloured;
 }
@@ -69,9 +68,13 @@ saveCloudAtomically (const std::string &path, const pcl::PointCloud<PointT> &clo
 void
 printWritten (const std::string &output, const pcl::isomatch::RowMajorMatrixXf &rows)
 {
-  print_info ("Wrote "); print_value ("%s", output.c_str ()); print_info (" (");
-  print_value ("%ld", static_cast<long> (rows.rows ())); print_info (" × ");
-  print_value ("%ld", static_cast<long> (rows.cols ())); print_info (" rows)");
+  print_info ("Wrote ");
+  print_value ("%s", output.c_str ());
+  print_info (" (");
+  print_value ("%ld", static_cast<long> (rows.rows ()));
+  print_info (" × ");
+  print_value ("%ld", static_cast<long> (rows.cols ()));
+  print_info (" rows)");
 }
 
 bool
@@ -85,17 +88,27 @@ writeGDMSignature (const std::string &input, const std::string &output, const pc
     error = "cannot compute the signature of '" + input + "': " + error;
     return false;
   }
-  print_info ("eSIG: "); print_value ("%zu", result.graph_edges); print_info (" edges in ");
-  print_value ("%.3f", result.esig_seconds); print_info (" s");
+  print_info ("eSIG: ");
+  print_value ("%zu", result.graph_edges);
+  print_info (" edges in ");
+  print_value ("%.3f", result.esig_seconds);
+  print_info (" s");
   if (result.dropped_vertices > 0)
   {
-    print_info (" ("); print_value ("%zu", result.dropped_vertices);
+    print_info (" (");
+    print_value ("%zu", result.dropped_vertices);
     print_info (" points outside the largest connected component left out)");
   }
-  print_info ("\nFPS + GDM: "); print_value ("%d", options.signature.reference_points);
-  print_info (" reference points in "); print_value ("%.3f", result.fps_seconds); print_info (" s\n");
-  print_info ("Histograms: "); print_value ("%d", options.signature.bins); print_info (" bins in ");
-  print_value ("%.3f", result.histogram_seconds); print_info (" s\n");
+  print_info ("\nFPS + GDM: ");
+  print_value ("%d", options.signature.reference_points);
+  print_info (" reference points in ");
+  print_value ("%.3f", result.fps_seconds);
+  print_info (" s\n");
+  print_info ("Histograms: ");
+  print_value ("%d", options.signature.bins);
+  print_info (" bins in ");
+  print_value ("%.3f", result.histogram_seconds);
+  print_info (" s\n");
   writing.tic ();
   if (!pcl::isomatch::saveSignature (output, result.signature, error) ||
       (!references_path.empty () &&
@@ -119,18 +132,25 @@ writeSpectralSignature (const std::string &input, const std::string &output,
     error = "cannot compute the spectral signature of '" + input + "': " + error;
     return false;
   }
-  print_info ("eSIG + FPS: "); print_value ("%zu", signature.reference_indices.size ());
-  print_info (" reference points in "); print_value ("%.3f", signature.reference_seconds);
-  print_info (" s\nLaplacian ("); print_value ("%s", loading.mesh ? "the mesh's" : "the cloud's");
-  print_info (") + "); print_value ("%d", options.spectral.eigenpairs); print_info (" eigenpairs in ");
-  print_value ("%.3f", signature.eigenpair_seconds); print_info (" s\n");
+  print_info ("eSIG + FPS: ");
+  print_value ("%zu", signature.reference_indices.size ());
+  print_info (" reference points in ");
+  print_value ("%.3f", signature.reference_seconds);
+  print_info (" s\nLaplacian (");
+  print_value ("%s", loading.mesh ? "the mesh's" : "the cloud's");
+  print_info (") + ");
+  print_value ("%d", options.spectral.eigenpairs);
+  print_info (" eigenpairs in ");
+  print_value ("%.3f", signature.eigenpair_seconds);
+  print_info (" s\n");
   writing.tic ();
   if (!pcl::isomatch::saveSpectralSignature (output, signature, error) ||
       (!references_path.empty () &&
        !saveCloudAtomically (references_path, colourReferencePoints (*surface, signature.reference_indices), error)))
     return false;
   printWritten (output, signature.rows);
-  print_info (" + "); print_value ("%ld", static_cast<long> (signature.spectrum.size ()));
+  print_info (" + ");
+  print_value ("%ld", static_cast<long> (signature.spectrum.size ()));
   print_info (" eigenvalues and the area");
   return true;
 }
@@ -179,31 +199,43 @@ main (int argc, char **argv)
     print_error ("%s\n", error.c_str ());
     return 1;
   }
-  print_info ("Loaded "); print_value ("%s", input.c_str ());
-  print_info (" in "); print_value ("%.3f", loading.load_seconds); print_info (" s");
+  print_info ("Loaded ");
+  print_value ("%s", input.c_str ());
+  print_info (" in ");
+  print_value ("%.3f", loading.load_seconds);
+  print_info (" s");
   if (loading.from_mesh)
   {
-    print_info (" (mesh: "); print_value ("%zu", loading.mesh_vertices); print_info (" vertices, ");
-    print_value ("%zu", loading.mesh_faces); print_info (" faces); sampled ");
-    print_value ("%zu", surface->size ()); print_info (" surfels in ");
-    print_value ("%.3f", loading.sampling_seconds); print_info (" s");
+    print_info (" (mesh: ");
+    print_value ("%zu", loading.mesh_vertices);
+    print_info (" vertices, ");
+    print_value ("%zu", loading.mesh_faces);
+    print_info (" faces); sampled ");
+    print_value ("%zu", surface->size ());
+    print_info (" surfels in ");
+    print_value ("%.3f", loading.sampling_seconds);
+    print_info (" s");
   }
   else if (loading.normals_seconds > 0)
   {
-    print_info ("; estimated normals in "); print_value ("%.3f", loading.normals_seconds); print_info (" s");
+    print_info ("; estimated normals in ");
+    print_value ("%.3f", loading.normals_seconds);
+    print_info (" s");
   }
   print_info ("\n");
 
   pcl::console::TicToc writing;
-  const bool written = options.method == pcl::isomatch::SignatureMethod::GDM
-                           ? writeGDMSignature (input, output, options, *surface, references_path, writing, error)
-                           : writeSpectralSignature (input, output, options, surface, loading, references_path,
-                                                     writing, error);
+  const bool written =
+      options.method == pcl::isomatch::SignatureMethod::GDM
+          ? writeGDMSignature (input, output, options, *surface, references_path, writing, error)
+          : writeSpectralSignature (input, output, options, surface, loading, references_path, writing, error);
   if (!written || (!surface_path.empty () && !saveCloudAtomically (surface_path, *surface, error)))
   {
     print_error ("%s\n", error.c_str ());
     return 1;
   }
-  print_info (" in "); print_value ("%.3f", writing.toc () / 1000.0); print_info (" s\n");
+  print_info (" in ");
+  print_value ("%.3f", writing.toc () / 1000.0);
+  print_info (" s\n");
   return 0;
 }

@@ -1,8 +1,8 @@
 #include <pcl_isomatch/retrieval/synthetic_shapes.h>
 
-#include <pcl/console/time.h>
 #include <pcl/console/parse.h>
 #include <pcl/console/print.h>
+#include <pcl/console/time.h>
 
 #include <limits>
 #include <set>
@@ -33,7 +33,8 @@ printHelp (int, char **argv)
   print_value ("%u", defaults.seed);
   print_info (")\n");
   print_info ("                     -resolution X = mesh density multiplier, 1 … %d; vertices grow "
-              "as X² (default: ", max_resolution);
+              "as X² (default: ",
+              max_resolution);
   print_value ("%d", defaults.resolution);
   print_info (")\n");
   print_info ("                     -h            = this help\n");
@@ -49,8 +50,7 @@ parseOption (int argc, char **argv, const char *name, long low, long high, long 
   long parsed = 0;
   if (parse_argument (argc, argv, name, parsed) < 0 || parsed < low || parsed > high)
   {
-    print_error ("%s needs a whole number from %ld to %ld; run with -h for help\n", name, low,
-                 high);
+    print_error ("%s needs a whole number from %ld to %ld; run with -h for help\n", name, low, high);
     return false;
   }
   value = parsed;
@@ -84,8 +84,7 @@ main (int argc, char **argv)
   }
   if (positional.size () != 1)
   {
-    print_error ("give exactly one output folder (got %zu); run with -h for help\n",
-                 positional.size ());
+    print_error ("give exactly one output folder (got %zu); run with -h for help\n", positional.size ());
     return 1;
   }
 

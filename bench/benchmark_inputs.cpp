@@ -39,8 +39,8 @@ BenchmarkInputs::matchShapes () const
 }
 
 bool
-BenchmarkInputs::sampleShape (const std::string &shape, std::size_t points,
-                              pcl::PointCloud<pcl::PointNormal> &surface, std::string &error)
+BenchmarkInputs::sampleShape (const std::string &shape, std::size_t points, pcl::PointCloud<pcl::PointNormal> &surface,
+                              std::string &error)
 {
   if (hasData ())
   {
@@ -76,10 +76,9 @@ BenchmarkInputs::cachedSignature (const std::string &shape, int reference_points
   // The folder name holds every setting that shapes the signature, so no two settings share a file.
   const std::string source = hasData () ? fs::path (options_.data_folder).lexically_normal ().filename ().string ()
                                         : std::string ("synthetic");
-  const fs::path folder = fs::path (options_.cache_folder) /
-                          (source + "_samples" + std::to_string (kSignatureSamples) + "_n" +
-                           std::to_string (reference_points) + "_b" + std::to_string (kBins) +
-                           (paper_variant ? "_paper" : ""));
+  const fs::path folder = fs::path (options_.cache_folder) / (source + "_samples" + std::to_string (kSignatureSamples) +
+                                                              "_n" + std::to_string (reference_points) + "_b" +
+                                                              std::to_string (kBins) + (paper_variant ? "_paper" : ""));
   const std::string path = (folder / (shape + ".pcd")).string ();
 
   SignatureParameters parameters = paper_variant ? paperSignatureParameters () : SignatureParameters ();
@@ -92,8 +91,8 @@ BenchmarkInputs::cachedSignature (const std::string &shape, int reference_points
       signature.rows () == reference_points && signature.cols () == columns)
     return true;
 
-  std::fprintf (stderr, "pcl_isomatch_bench: computing the signature of %s (N = %d), cached in %s\n",
-                shape.c_str (), reference_points, folder.string ().c_str ());
+  std::fprintf (stderr, "pcl_isomatch_bench: computing the signature of %s (N = %d), cached in %s\n", shape.c_str (),
+                reference_points, folder.string ().c_str ());
   pcl::PointCloud<pcl::PointNormal>::Ptr surface (new pcl::PointCloud<pcl::PointNormal>);
   if (!sampleShape (shape, kSignatureSamples, *surface, error))
     return false;
@@ -108,7 +107,8 @@ BenchmarkInputs::cachedSignature (const std::string &shape, int reference_points
   fs::create_directories (folder, ec);
   if (ec)
   {
-    error = "cannot create the cache folder '" + folder.string () + "': " + ec.message () + "; pass another with --cache=DIR";
+    error = "cannot create the cache folder '" + folder.string () + "': " + ec.message () +
+            "; pass another with --cache=DIR";
     return false;
   }
   return saveSignature (path, signature, error);

@@ -84,8 +84,8 @@ public:
     * \param[out] error one line, set when false is returned (also when there is no data folder)
     */
   bool
-  collectionSignatures (const std::vector<RowMajorMatrixXf> *&signatures,
-                        const std::vector<std::string> *&names, std::string &error);
+  collectionSignatures (const std::vector<RowMajorMatrixXf> *&signatures, const std::vector<std::string> *&names,
+                        std::string &error);
 
 private:
   /** \brief The signature of one shape, read from the cache or computed and written there. */

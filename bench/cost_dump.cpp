@@ -34,8 +34,8 @@ bool
 writeNpy (const std::string &path, const RowMajorMatrixXf &matrix)
 {
   std::ostringstream dict;
-  dict << "{'descr': '" << (littleEndian () ? '<' : '>') << "f4', 'fortran_order': False, 'shape': ("
-       << matrix.rows () << ", " << matrix.cols () << "), }";
+  dict << "{'descr': '" << (littleEndian () ? '<' : '>') << "f4', 'fortran_order': False, 'shape': (" << matrix.rows ()
+       << ", " << matrix.cols () << "), }";
   std::string header = dict.str ();
   const std::size_t preamble = 10;
   header.append ((64 - (preamble + header.size () + 1) % 64) % 64, ' ');
@@ -75,9 +75,8 @@ dumpCostMatrices (BenchmarkInputs &inputs, const std::string &folder, std::strin
 
   const auto shapes = inputs.matchShapes ();
   std::ostringstream json;
-  json << "{\n  \"source\": " << jsonString (inputs.sourceName ()) << ",\n  \"shapes\": ["
-       << jsonString (shapes.first) << ", " << jsonString (shapes.second) << "],\n  \"bins\": "
-       << BenchmarkInputs::kBins << ",\n  \"matrices\": [";
+  json << "{\n  \"source\": " << jsonString (inputs.sourceName ()) << ",\n  \"shapes\": [" << jsonString (shapes.first)
+       << ", " << jsonString (shapes.second) << "],\n  \"bins\": " << BenchmarkInputs::kBins << ",\n  \"matrices\": [";
   for (std::size_t i = 0; i < kMatchSizes.size (); ++i)
   {
     const int n = kMatchSizes[i];
@@ -93,8 +92,8 @@ dumpCostMatrices (BenchmarkInputs &inputs, const std::string &folder, std::strin
 
     char total[32];
     std::snprintf (total, sizeof (total), "%.17g", match.dissimilarity);
-    json << (i ? ",\n" : "\n") << "    {\"n\": " << n << ", \"file\": " << jsonString (name)
-         << ", \"total\": " << total << "}";
+    json << (i ? ",\n" : "\n") << "    {\"n\": " << n << ", \"file\": " << jsonString (name) << ", \"total\": " << total
+         << "}";
   }
   json << "\n  ]\n}\n";
 

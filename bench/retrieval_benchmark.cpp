@@ -60,7 +60,8 @@ registerRetrievalBenchmark (BenchmarkInputs &inputs)
 {
   if (!inputs.hasData ())
     return false;
-  benchmark::RegisterBenchmark ("BM_Retrieval", [&inputs] (benchmark::State &state) { retrievalBenchmark (state, inputs); })
+  benchmark::RegisterBenchmark ("BM_Retrieval",
+                                [&inputs] (benchmark::State &state) { retrievalBenchmark (state, inputs); })
       ->Unit (benchmark::kMillisecond)
       ->UseRealTime ()
       ->MeasureProcessCPUTime ();

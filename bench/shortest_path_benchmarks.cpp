@@ -71,7 +71,7 @@ shortestPathInput (BenchmarkInputs &inputs)
     for (GeodesicGraph::Index s = 0; s < kSources; ++s)
       built->sources.push_back (static_cast<GeodesicGraph::Index> (std::uint64_t{s} * vertices / kSources));
     return built;
-  } ();
+  }();
   return *input;
 }
 
@@ -149,9 +149,10 @@ registerShortestPathBenchmarks (BenchmarkInputs &inputs)
     // breadth-first numbering, as GeodesicFPS batches nearby points.
     std::vector<std::vector<GeodesicGraph::Index>> batches;
     for (std::size_t first = 0; first < input.sources.size (); first += BatchedShortestPaths::kSources)
-      batches.emplace_back (input.sources.begin () + static_cast<std::ptrdiff_t> (first),
-                            input.sources.begin () + static_cast<std::ptrdiff_t> (
-                                std::min (input.sources.size (), first + BatchedShortestPaths::kSources)));
+      batches.emplace_back (
+          input.sources.begin () + static_cast<std::ptrdiff_t> (first),
+          input.sources.begin () +
+              static_cast<std::ptrdiff_t> (std::min (input.sources.size (), first + BatchedShortestPaths::kSources)));
     BatchedShortestPaths batched (input.component);
     // Outside the timing: the distances of every source are Dijkstra's, bit for bit.
     ShortestPathSearch search (input.component);
@@ -188,7 +189,8 @@ registerShortestPathBenchmarks (BenchmarkInputs &inputs)
   // GeodesicFPS::compute with and without surface distances: both give the same GDM. One thread,
   // as describeCollection computes each shape's GDM.
   for (const bool with_surface : {false, true})
-    benchmark::RegisterBenchmark (with_surface ? "BM_GDMWithSurfaceDistances" : "BM_GDM", [&inputs, with_surface] (benchmark::State &state) {
+    benchmark::RegisterBenchmark (with_surface ? "BM_GDMWithSurfaceDistances" : "BM_GDM", [&inputs, with_surface] (
+                                                                                              benchmark::State &state) {
       const ShortestPathInput &input = shortestPathInput (inputs);
       if (!input.error.empty ())
       {
@@ -215,7 +217,8 @@ registerShortestPathBenchmarks (BenchmarkInputs &inputs)
       }
       // Outside the timing: the other way gives the same GDM, bit for bit.
       const Eigen::MatrixXf timed = gdm;
-      const bool other_ok = with_surface ? fps.compute (references, gdm) : fps.compute (references, gdm, surface_distances);
+      const bool other_ok =
+          with_surface ? fps.compute (references, gdm) : fps.compute (references, gdm, surface_distances);
       setInputCounters (state, input);
       state.counters["reference_points"] = static_cast<double> (references.size ());
       state.counters["same_bits"] = other_ok && gdm.size () == timed.size () &&

@@ -87,8 +87,8 @@ registerSignatureBenchmarks (BenchmarkInputs &inputs)
   for (const int points : kSignaturePoints)
     unthinned->Arg (points);
 
-  auto *by_reference_points = benchmark::RegisterBenchmark (
-      "BM_SignatureReferencePoints", [&inputs] (benchmark::State &state) {
+  auto *by_reference_points =
+      benchmark::RegisterBenchmark ("BM_SignatureReferencePoints", [&inputs] (benchmark::State &state) {
         signatureBenchmark (state, inputs, kPointsOfReferencePointScaling, static_cast<int> (state.range (0)),
                             kDefaultMaxGraphPoints);
       });

@@ -35,9 +35,8 @@ using namespace pcl::isomatch;
 constexpr int kMostEigenpairs = 101;
 // The weights of the ShapeDNA term scored for every setting: powers of two across the range where
 // either part dominates (δh of the rows is tenths, a ShapeDNA distance units).
-const std::vector<double> kSpectrumWeights = {0,        1.0 / 256, 1.0 / 128, 1.0 / 64, 1.0 / 32, 1.0 / 16, 0.125,
-                                              0.25,     0.5,       1,         2,        4,        8,        16,
-                                              64};
+const std::vector<double> kSpectrumWeights = {0,   1.0 / 256, 1.0 / 128, 1.0 / 64, 1.0 / 32, 1.0 / 16, 0.125, 0.25,
+                                              0.5, 1,         2,         4,        8,        16,       64};
 
 struct Shape
 {
@@ -46,7 +45,7 @@ struct Shape
   pcl::PolygonMesh::ConstPtr mesh;
   double area = 0.0;
   LaplacianEigenpairs eigenpairs;
-  std::map<int, std::vector<pcl::index_t>> references;  // by N
+  std::map<int, std::vector<pcl::index_t>> references; // by N
 };
 
 // How two rows are compared before the exact assignment: the library's χ² of rows summing to 1,
@@ -110,8 +109,10 @@ settings ()
            });
   const std::string costs = "row cost (heat kernel rows, exact assignment)";
   add (costs, "χ² of rows summing to 1", [] (auto &) {});
-  add (costs, "squared Euclidean of rows summing to 1", [] (auto &) {}, RowCost::kSquaredEuclidean);
-  add (costs, "squared Euclidean of rows of unit length", [] (auto &) {}, RowCost::kSquaredEuclideanUnitLength);
+  add (
+      costs, "squared Euclidean of rows summing to 1", [] (auto &) {}, RowCost::kSquaredEuclidean);
+  add (
+      costs, "squared Euclidean of rows of unit length", [] (auto &) {}, RowCost::kSquaredEuclideanUnitLength);
   for (const int k : {10, 20, 30, 50})
     add ("K (ShapeDNA eigenvalues)", std::to_string (k), [k] (auto &p) { p.spectrum_eigenvalues = k; });
   return all;
@@ -133,7 +134,7 @@ squaredEuclideanDissimilarity (const std::vector<SpectralSignature> &signatures,
   const auto n = static_cast<std::ptrdiff_t> (signatures.size ());
   dissimilarity = Eigen::MatrixXd::Zero (n, n);
   bool failed = false;
-#pragma omp parallel for schedule (dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1)
   for (std::ptrdiff_t i = 0; i < n; ++i)
     for (std::ptrdiff_t j = i + 1; j < n; ++j)
     {
@@ -147,7 +148,7 @@ squaredEuclideanDissimilarity (const std::vector<SpectralSignature> &signatures,
       std::string pair_error;
       if (!solveLinearAssignment (cost, assignment, total, pair_error))
       {
-#pragma omp critical (study_error)
+#pragma omp critical(study_error)
         {
           failed = true;
           error = pair_error;
@@ -223,7 +224,7 @@ loadShapes (const std::string &folder, std::vector<Shape> &shapes, std::string &
   SpectralSignatureParameters most;
   most.eigenpairs = kMostEigenpairs;
   bool failed = false;
-#pragma omp parallel for schedule (dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1)
   for (std::ptrdiff_t s = 0; s < static_cast<std::ptrdiff_t> (files.size ()); ++s)
   {
     Shape &shape = shapes[static_cast<std::size_t> (s)];
@@ -248,7 +249,7 @@ loadShapes (const std::string &folder, std::vector<Shape> &shapes, std::string &
       ok = computeSignature (shape.points, reference, result, shape_error);
       shape.references[n] = result.reference_indices;
     }
-#pragma omp critical (study_progress)
+#pragma omp critical(study_progress)
     {
       if (!ok)
       {
@@ -267,8 +268,10 @@ main (int argc, char **argv)
 {
   if (argc != 3)
   {
-    std::fprintf (stderr, "usage: %s DATA_DIR OUT.md: DATA_DIR a folder of meshes (class = name without trailing "
-                          "digits)\n", argv[0]);
+    std::fprintf (stderr,
+                  "usage: %s DATA_DIR OUT.md: DATA_DIR a folder of meshes (class = name without trailing "
+                  "digits)\n",
+                  argv[0]);
     return 1;
   }
   std::vector<Shape> shapes;
@@ -286,7 +289,8 @@ main (int argc, char **argv)
      << "(the others at their defaults; the default value in **bold**) and scores every weight ws of the "
      << "ShapeDNA term (δh of the rows + ws × ShapeDNA distance), from 0 (*rows alone*) to 64; "
      << "*ShapeDNA alone* is the K eigenvalues without the rows. The chosen ws is the middle of the weights "
-     << "with the highest first tier on the even half. *even* are the even-numbered shapes of every class (cat0, cat2, …) queried among themselves, "
+     << "with the highest first tier on the even half. *even* are the even-numbered shapes of every class (cat0, cat2, "
+        "…) queried among themselves, "
      << "which choose; *odd* the others, which only score (a class of one there is ranked, never a query). "
      << "Meshes give their own cotangent Laplacian; the reference points are farthest points of the eSIG of "
      << "30,000 surfels, as in the apps. Scores are in percent.\n\n";
@@ -303,11 +307,10 @@ main (int argc, char **argv)
     Eigen::MatrixXd rows, spectra = Eigen::MatrixXd::Zero (shapes.size (), shapes.size ());
     SpectralMatchingWeights rows_alone;
     rows_alone.spectrum = 0.0;
-    const bool computed =
-        setting.cost == RowCost::kChiSquare
-            ? computeSpectralDissimilarityMatrix (signatures, rows_alone, 0, rows, error)
-            : squaredEuclideanDissimilarity (signatures, setting.cost == RowCost::kSquaredEuclideanUnitLength, rows,
-                                             error);
+    const bool computed = setting.cost == RowCost::kChiSquare
+                              ? computeSpectralDissimilarityMatrix (signatures, rows_alone, 0, rows, error)
+                              : squaredEuclideanDissimilarity (
+                                    signatures, setting.cost == RowCost::kSquaredEuclideanUnitLength, rows, error);
     if (!computed)
     {
       std::fprintf (stderr, "%s\n", error.c_str ());

@@ -105,8 +105,8 @@ LLVMFuzzerTestOneInput (const std::uint8_t *data, std::size_t size)
   parameters.spectrum_values = std::min (parameters.spectrum_values, parameters.reference_points);
   parameters.bins = 1 + data[1] % 16;
   parameters.k = 1 + data[2] % 8;
-  parameters.sampling = (data[3] & 1) ? pcl::isomatch::SamplingMethod::UNIFORM
-                                      : pcl::isomatch::SamplingMethod::FARTHEST_POINT;
+  parameters.sampling =
+      (data[3] & 1) ? pcl::isomatch::SamplingMethod::UNIFORM : pcl::isomatch::SamplingMethod::FARTHEST_POINT;
   const float angles[] = {0.f, 0.5f, static_cast<float> (M_PI / 2), static_cast<float> (M_PI)};
   parameters.max_normal_angle = angles[(data[3] >> 2) & 3];
   parameters.seed = data[4];

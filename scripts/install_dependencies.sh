@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages pcl_isomatch needs, only those that are missing.
+# With the argument "test", also clang-format 14 for the layout check of the test suite.
 # With the argument "fuzz", also clang 14 with its sanitizer and libFuzzer runtimes and OpenMP,
 # for the sanitized build and the fuzz targets that .ci/run builds. With "bench", also what the
 # benchmarks need: Google Benchmark, SciPy and NumPy for the peer comparison, GNU time.
@@ -11,6 +12,7 @@ packages=(
   libgtest-dev liblemon-dev
 )
 case "${1:-}" in
+  test) packages+=(clang-format-14) ;;
   fuzz) packages+=(clang-14 libclang-rt-14-dev libomp-14-dev) ;;
   bench) packages+=(libbenchmark-dev python3 python3-numpy python3-scipy time) ;;
 esac

@@ -26,8 +26,8 @@ constexpr int kChains = 2;
   * firsts the lower column wins and second = first either way. */
 template <typename Value, typename Index>
 inline __attribute__ ((always_inline)) void
-mergeCheapestTwo (Value &first, Value &second, Index &column, const Value &other_first,
-                  const Value &other_second, const Index &other_column)
+mergeCheapestTwo (Value &first, Value &second, Index &column, const Value &other_first, const Value &other_second,
+                  const Index &other_column)
 {
   const Value second_if_other_wins = other_second < first ? other_second : first;
   const Value second_if_this_wins = second < other_first ? second : other_first;
@@ -43,8 +43,7 @@ inline __attribute__ ((always_inline)) void
 mergeNearest (Value &distance, Index &order, const Value &other_distance, const Index &other_order)
 {
   const Index lower_order = other_order < order ? other_order : order;
-  order = other_distance < distance ? other_order
-                                    : (other_distance == distance ? lower_order : order);
+  order = other_distance < distance ? other_order : (other_distance == distance ? lower_order : order);
   distance = other_distance < distance ? other_distance : distance;
 }
 
@@ -60,8 +59,7 @@ reduceCheapestTwo (const Value &first, const Value &second, const Index &column)
     auto half_first = lowerHalf (first);
     auto half_second = lowerHalf (second);
     auto half_column = lowerHalf (column);
-    mergeCheapestTwo (half_first, half_second, half_column, upperHalf (first), upperHalf (second),
-                      upperHalf (column));
+    mergeCheapestTwo (half_first, half_second, half_column, upperHalf (first), upperHalf (second), upperHalf (column));
     return reduceCheapestTwo (half_first, half_second, half_column);
   }
 }
@@ -134,8 +132,7 @@ cheapestTwo (const float *row, const float *price, int n)
   * independent chains, and the price loads are shared. */
 template <int Bytes>
 inline __attribute__ ((always_inline)) void
-cheapestTwoOfPair (const float *row_a, const float *row_b, const float *price, int n,
-                   CheapestTwo *best)
+cheapestTwoOfPair (const float *row_a, const float *row_b, const float *price, int n, CheapestTwo *best)
 {
   using Values = Block<float, Bytes>;
   using Columns = Block<std::int32_t, Bytes>;
@@ -186,8 +183,7 @@ template <int Bytes>
 inline __attribute__ ((always_inline)) Block<double, Bytes>
 loadFloatsAsDoubles (const float *source)
 {
-  return __builtin_convertvector (loadBlock<Block<float, Bytes / 2>> (source),
-                                  Block<double, Bytes>);
+  return __builtin_convertvector(loadBlock<Block<float, Bytes / 2>> (source), Block<double, Bytes>);
 }
 
 template <int Bytes>
@@ -222,8 +218,8 @@ smallestReducedCost (const float *row, const double *potential, int n)
 
 template <int Bytes>
 inline __attribute__ ((always_inline)) Nearest
-relaxAndFindNearest (const float *row, const double *open_potential, double offset, int i,
-                     const std::int64_t *order, double *open, std::int64_t *predecessor, int n)
+relaxAndFindNearest (const float *row, const double *open_potential, double offset, int i, const std::int64_t *order,
+                     double *open, std::int64_t *predecessor, int n)
 {
   using Values = Block<double, Bytes>;
   using Orders = Block<std::int64_t, Bytes>;
@@ -239,16 +235,14 @@ relaxAndFindNearest (const float *row, const double *open_potential, double offs
   int j = 0;
   const auto update = [&] (int c) {
     const Values before = loadBlock<Values> (open + j);
-    const Values candidate =
-        loadFloatsAsDoubles<Bytes> (row + j) - loadBlock<Values> (open_potential + j) - offset;
+    const Values candidate = loadFloatsAsDoubles<Bytes> (row + j) - loadBlock<Values> (open_potential + j) - offset;
     const Values after = candidate < before ? candidate : before;
     storeBlock (open + j, after);
     const Orders from = loadBlock<Orders> (predecessor + j);
     storeBlock (predecessor + j, candidate < before ? row_i : from);
     const Orders rank = loadBlock<Orders> (order + j);
     const Orders lower_rank = rank < nearest_order[c] ? rank : nearest_order[c];
-    nearest_order[c] = after < nearest[c] ? rank
-                                          : (after == nearest[c] ? lower_rank : nearest_order[c]);
+    nearest_order[c] = after < nearest[c] ? rank : (after == nearest[c] ? lower_rank : nearest_order[c]);
     nearest[c] = after < nearest[c] ? after : nearest[c];
     j += lanes;
   };
@@ -275,29 +269,27 @@ relaxAndFindNearest (const float *row, const double *open_potential, double offs
 }
 
 /** The kernels for one instruction set: TARGET is its function attribute, BYTES its width. */
-#define PCL_ISOMATCH_ASSIGNMENT_KERNELS(NAME, TARGET, BYTES)                                   \
-  TARGET CheapestTwo cheapestTwo##NAME (const float *row, const float *price, int n)            \
-  {                                                                                              \
-    return cheapestTwo<BYTES> (row, price, n);                                                   \
-  }                                                                                              \
-  TARGET void cheapestTwoOfPair##NAME (const float *row_a, const float *row_b,                \
-                                       const float *price, int n, CheapestTwo *best)             \
-  {                                                                                              \
-    cheapestTwoOfPair<BYTES> (row_a, row_b, price, n, best);                                     \
-  }                                                                                              \
-  TARGET double smallestReducedCost##NAME (const float *row, const double *potential, int n)    \
-  {                                                                                              \
-    return smallestReducedCost<BYTES> (row, potential, n);                                       \
-  }                                                                                              \
-  TARGET Nearest relaxAndFindNearest##NAME (const float *row, const double *open_potential,     \
-                                            double offset, int i, const std::int64_t *order,     \
-                                            double *open, std::int64_t *predecessor, int n)      \
-  {                                                                                              \
-    return relaxAndFindNearest<BYTES> (row, open_potential, offset, i, order, open, predecessor, \
-                                       n);                                                       \
-  }                                                                                              \
-  const AssignmentKernels kKernels##NAME{cheapestTwo##NAME, cheapestTwoOfPair##NAME,           \
-                                         smallestReducedCost##NAME, relaxAndFindNearest##NAME};
+#define PCL_ISOMATCH_ASSIGNMENT_KERNELS(NAME, TARGET, BYTES)                                                           \
+  TARGET CheapestTwo cheapestTwo##NAME (const float *row, const float *price, int n)                                   \
+  {                                                                                                                    \
+    return cheapestTwo<BYTES> (row, price, n);                                                                         \
+  }                                                                                                                    \
+  TARGET void cheapestTwoOfPair##NAME (const float *row_a, const float *row_b, const float *price, int n,              \
+                                       CheapestTwo *best)                                                              \
+  {                                                                                                                    \
+    cheapestTwoOfPair<BYTES> (row_a, row_b, price, n, best);                                                           \
+  }                                                                                                                    \
+  TARGET double smallestReducedCost##NAME (const float *row, const double *potential, int n)                           \
+  {                                                                                                                    \
+    return smallestReducedCost<BYTES> (row, potential, n);                                                             \
+  }                                                                                                                    \
+  TARGET Nearest relaxAndFindNearest##NAME (const float *row, const double *open_potential, double offset, int i,      \
+                                            const std::int64_t *order, double *open, std::int64_t *predecessor, int n) \
+  {                                                                                                                    \
+    return relaxAndFindNearest<BYTES> (row, open_potential, offset, i, order, open, predecessor, n);                   \
+  }                                                                                                                    \
+  const AssignmentKernels kKernels##NAME{cheapestTwo##NAME, cheapestTwoOfPair##NAME, smallestReducedCost##NAME,        \
+                                         relaxAndFindNearest##NAME};
 
 PCL_ISOMATCH_ASSIGNMENT_KERNELS (Baseline, , 16)
 #ifdef PCL_ISOMATCH_X86_DISPATCH

@@ -33,8 +33,7 @@ struct AssignmentKernels
   CheapestTwo (*cheapest_two) (const float *row, const float *price, int n);
 
   /** cheapest_two of two rows, best[0] for row_a and best[1] for row_b, in one pass. */
-  void (*cheapest_two_of_pair) (const float *row_a, const float *row_b, const float *price, int n,
-                                CheapestTwo *best);
+  void (*cheapest_two_of_pair) (const float *row_a, const float *row_b, const float *price, int n, CheapestTwo *best);
 
   /** min_j row[j] − potential[j] over the columns j < n, in double. */
   double (*smallest_reduced_cost) (const float *row, const double *potential, int n);
@@ -43,9 +42,8 @@ struct AssignmentKernels
     * open[j] = min (open[j], row[j] − open_potential[j] − offset) in double, and
     * predecessor[j] = i where that is smaller; returns the smallest open[j] afterwards and,
     * among the columns that hold it, the lowest order[j] (distinct per column). */
-  Nearest (*relax_and_find_nearest) (const float *row, const double *open_potential, double offset,
-                                     int i, const std::int64_t *order, double *open,
-                                     std::int64_t *predecessor, int n);
+  Nearest (*relax_and_find_nearest) (const float *row, const double *open_potential, double offset, int i,
+                                     const std::int64_t *order, double *open, std::int64_t *predecessor, int n);
 };
 
 /** The kernels compiled for \a set; \a set must be one of supportedInstructionSets (). */

@@ -26,8 +26,8 @@ temporaryPathBeside (const std::filesystem::path &destination)
   // Same folder as the destination, so the final rename never crosses file systems. The process
   // id tells removeStaleTemporaries whether the writer still runs.
   std::random_device entropy;
-  const std::string suffix = kTemporaryMarker + std::to_string (::getpid ()) + "." +
-                             std::to_string (entropy () % 1000000u);
+  const std::string suffix =
+      kTemporaryMarker + std::to_string (::getpid ()) + "." + std::to_string (entropy () % 1000000u);
   return destination.string () + suffix;
 }
 
@@ -53,16 +53,15 @@ writerOf (const std::string &name)
   const std::string rest = name.substr (marker + std::strlen (kTemporaryMarker));
   const std::size_t dot = rest.find ('.');
   if (dot == 0 || dot == std::string::npos || dot + 1 == rest.size () ||
-      rest.find_first_not_of ("0123456789.") != std::string::npos ||
-      rest.find ('.', dot + 1) != std::string::npos || dot > 9)
+      rest.find_first_not_of ("0123456789.") != std::string::npos || rest.find ('.', dot + 1) != std::string::npos ||
+      dot > 9)
     return 0;
   return static_cast<pid_t> (std::stol (rest.substr (0, dot)));
 }
 } // namespace
 
 bool
-writeFileAtomically (const std::string &path,
-                     const std::function<bool (const std::string &)> &write_to,
+writeFileAtomically (const std::string &path, const std::function<bool (const std::string &)> &write_to,
                      std::string &error)
 {
   namespace fs = std::filesystem;
@@ -82,8 +81,8 @@ writeFileAtomically (const std::string &path,
   }
   if (::access (folder.c_str (), W_OK) != 0)
   {
-    error = "cannot write '" + path + "': folder '" + folder.string () +
-            "' is not writable; choose another output path";
+    error =
+        "cannot write '" + path + "': folder '" + folder.string () + "' is not writable; choose another output path";
     return false;
   }
 

@@ -28,46 +28,46 @@ namespace isomatch
   */
 class BatchedShortestPaths
 {
-  public:
-    using Index = GeodesicGraph::Index;
-    /** \brief The most sources of one computation. */
-    static constexpr int kSources = 16;
+public:
+  using Index = GeodesicGraph::Index;
+  /** \brief The most sources of one computation. */
+  static constexpr int kSources = 16;
 
-    /** \brief Prepare computations on \a graph.
+  /** \brief Prepare computations on \a graph.
       * \param[in] graph the graph; it must outlive this object
       */
-    explicit BatchedShortestPaths (const GeodesicGraph &graph);
+  explicit BatchedShortestPaths (const GeodesicGraph &graph);
 
-    /** \brief Distances from every source to all vertices.
+  /** \brief Distances from every source to all vertices.
       * \param[in] sources 1 … kSources vertices (repeats allowed)
       * \return false (after a PCL_ERROR, the earlier distances kept) if there are none or too
       * many sources, or one is not a vertex
       */
-    bool
-    compute (const std::vector<Index> &sources);
+  bool
+  compute (const std::vector<Index> &sources);
 
-    /** \brief The distance from sources[\a source] of the last compute () to \a vertex; +inf
+  /** \brief The distance from sources[\a source] of the last compute () to \a vertex; +inf
       * where it cannot reach. */
-    float
-    distance (int source, Index vertex) const
-    {
-      return labels_[static_cast<std::size_t> (vertex) * kSources + static_cast<std::size_t> (source)];
-    }
+  float
+  distance (int source, Index vertex) const
+  {
+    return labels_[static_cast<std::size_t> (vertex) * kSources + static_cast<std::size_t> (source)];
+  }
 
-    /** \brief The sweeps the last compute () took, the last one changing nothing. */
-    std::size_t
-    getNumberOfSweeps () const
-    {
-      return sweeps_;
-    }
+  /** \brief The sweeps the last compute () took, the last one changing nothing. */
+  std::size_t
+  getNumberOfSweeps () const
+  {
+    return sweeps_;
+  }
 
-  private:
-    const GeodesicGraph &graph_;
-    /** kSources labels per vertex, vertex after vertex; lanes past the sources stay +inf. */
-    std::vector<float> labels_;
-    /** Whether a neighbour's labels dropped since the vertex was last corrected. */
-    std::vector<std::uint8_t> stale_;
-    std::size_t sweeps_ = 0;
+private:
+  const GeodesicGraph &graph_;
+  /** kSources labels per vertex, vertex after vertex; lanes past the sources stay +inf. */
+  std::vector<float> labels_;
+  /** Whether a neighbour's labels dropped since the vertex was last corrected. */
+  std::vector<std::uint8_t> stale_;
+  std::size_t sweeps_ = 0;
 };
 } // namespace isomatch
 } // namespace pcl

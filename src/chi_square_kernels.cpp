@@ -66,8 +66,7 @@ constexpr int kRowsAtOnce = 8;
   * divisions), then each row's sum of its groups' terms, in bin order like chiSquareDistance. */
 template <int Bytes>
 inline __attribute__ ((always_inline)) void
-chiSquareCostMatrix (const BinGroups &x, const float *y_by_bin, int columns, float *cost,
-                     std::vector<float> &terms)
+chiSquareCostMatrix (const BinGroups &x, const float *y_by_bin, int columns, float *cost, std::vector<float> &terms)
 {
   using Values = Block<float, Bytes>;
   constexpr int lanes = lanesOf<Values> ();
@@ -75,15 +74,9 @@ chiSquareCostMatrix (const BinGroups &x, const float *y_by_bin, int columns, flo
   const int bins = x.bins;
   terms.resize (static_cast<std::size_t> (groups) * lanes);
   float *const term_values = terms.data ();
-  const auto termsOf = [term_values] (int group) {
-    return term_values + static_cast<std::ptrdiff_t> (group) * lanes;
-  };
-  const auto groupsOf = [&x, bins] (int row) {
-    return x.row_group.data () + static_cast<std::ptrdiff_t> (row) * bins;
-  };
-  const auto binOf = [y_by_bin, columns] (int bin) {
-    return y_by_bin + static_cast<std::ptrdiff_t> (bin) * columns;
-  };
+  const auto termsOf = [term_values] (int group) { return term_values + static_cast<std::ptrdiff_t> (group) * lanes; };
+  const auto groupsOf = [&x, bins] (int row) { return x.row_group.data () + static_cast<std::ptrdiff_t> (row) * bins; };
+  const auto binOf = [y_by_bin, columns] (int bin) { return y_by_bin + static_cast<std::ptrdiff_t> (bin) * columns; };
   const auto costOf = [cost, columns] (int row, int column) {
     return cost + static_cast<std::ptrdiff_t> (row) * columns + column;
   };
@@ -146,8 +139,7 @@ const ChiSquareKernels kKernelsBaseline{chiSquareCostMatrixBaseline};
 
 #ifdef PCL_ISOMATCH_X86_DISPATCH
 PCL_ISOMATCH_TARGET_AVX2 void
-chiSquareCostMatrixAvx2 (const BinGroups &x, const float *y_by_bin, int columns, float *cost,
-                         std::vector<float> &terms)
+chiSquareCostMatrixAvx2 (const BinGroups &x, const float *y_by_bin, int columns, float *cost, std::vector<float> &terms)
 {
   chiSquareCostMatrix<32> (x, y_by_bin, columns, cost, terms);
 }

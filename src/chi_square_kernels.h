@@ -48,8 +48,7 @@ struct ChiSquareKernels
   /** cost[i * columns + j] = chiSquareDistance (x_i, y_j) for every row i of x and j < columns,
     * from the groups of x and y stored bin by bin: y_by_bin[k * columns + j] = y (j, k).
     * \a terms is working memory, resized as needed. */
-  void (*cost_matrix) (const BinGroups &x, const float *y_by_bin, int columns, float *cost,
-                       std::vector<float> &terms);
+  void (*cost_matrix) (const BinGroups &x, const float *y_by_bin, int columns, float *cost, std::vector<float> &terms);
 };
 
 /** The working memory of one cost matrix, kept between matrices so that a loop of them (a

@@ -7,8 +7,8 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <vector>
@@ -54,7 +54,8 @@ computeGDMHistograms (const Eigen::MatrixXf &gdm, int bins, float range)
   const Eigen::Index n = gdm.rows ();
   if (bins < 1 || n < 2 || gdm.cols () != n)
   {
-    PCL_ERROR ("[pcl::isomatch::computeGDMHistograms] need a square matrix of at least 2×2 and at least 1 bin, got %ld×%ld and %d bins.\n",
+    PCL_ERROR ("[pcl::isomatch::computeGDMHistograms] need a square matrix of at least 2×2 and at least 1 bin, got "
+               "%ld×%ld and %d bins.\n",
                static_cast<long> (n), static_cast<long> (gdm.cols ()), bins);
     return {};
   }
@@ -129,10 +130,10 @@ countRows (const char *method, const RowMajorMatrixXf &surface_distances, const 
   // 0: fine, 1: a negative or NaN distance, 2: nothing to count; rows are independent, so the
   // thread count does not change the result.
   std::vector<int> row_state (static_cast<std::size_t> (n), 0);
-#pragma omp parallel num_threads (threads > 0 ? static_cast<int> (threads) : omp_get_num_procs ())
+#pragma omp parallel num_threads(threads > 0 ? static_cast <int> (threads) : omp_get_num_procs())
   {
     std::vector<std::uint32_t> counts;
-#pragma omp for schedule (static)
+#pragma omp for schedule(static)
     for (Eigen::Index i = 0; i < n; ++i)
     {
       if (!countRow (surface_distances.row (i).data (), surface_distances.cols (), first, second, counts))
@@ -187,8 +188,8 @@ computeSurfaceDistanceHistograms (const RowMajorMatrixXf &surface_distances, int
   const Eigen::Index n = surface_distances.rows ();
   if (bins < 1 || n < 1 || surface_distances.cols () < 1)
   {
-    PCL_ERROR ("[pcl::isomatch::%s] need at least one row, one column and one bin, got %ld×%ld and %d bins.\n",
-               method, static_cast<long> (n), static_cast<long> (surface_distances.cols ()), bins);
+    PCL_ERROR ("[pcl::isomatch::%s] need at least one row, one column and one bin, got %ld×%ld and %d bins.\n", method,
+               static_cast<long> (n), static_cast<long> (surface_distances.cols ()), bins);
     return {};
   }
   if (!checkRange (method, range))
@@ -206,7 +207,8 @@ computeSurfaceAndLocalDistanceHistograms (const RowMajorMatrixXf &surface_distan
   const Eigen::Index n = surface_distances.rows ();
   if (bins < 1 || local_bins < 1 || n < 1 || surface_distances.cols () < 1)
   {
-    PCL_ERROR ("[pcl::isomatch::%s] need at least one row, one column and one bin of each kind, got %ld×%ld, %d and %d bins.\n",
+    PCL_ERROR ("[pcl::isomatch::%s] need at least one row, one column and one bin of each kind, got %ld×%ld, %d and %d "
+               "bins.\n",
                method, static_cast<long> (n), static_cast<long> (surface_distances.cols ()), bins, local_bins);
     return {};
   }
@@ -223,13 +225,15 @@ computeCentralityDistanceHistograms (const RowMajorMatrixXf &surface_distances, 
   const Eigen::Index n = surface_distances.rows (), vertices = surface_distances.cols ();
   if (bins < 1 || classes < 1 || n < 1 || vertices < 1)
   {
-    PCL_ERROR ("[pcl::isomatch::computeCentralityDistanceHistograms] need at least one row, one column, one bin and one class, got %ld×%ld, %d bins and %d classes.\n",
+    PCL_ERROR ("[pcl::isomatch::computeCentralityDistanceHistograms] need at least one row, one column, one bin and "
+               "one class, got %ld×%ld, %d bins and %d classes.\n",
                static_cast<long> (n), static_cast<long> (vertices), bins, classes);
     return {};
   }
   if (!(range > 0.f) || !std::isfinite (range))
   {
-    PCL_ERROR ("[pcl::isomatch::computeCentralityDistanceHistograms] the range of the bins must be positive and finite, got %g.\n",
+    PCL_ERROR ("[pcl::isomatch::computeCentralityDistanceHistograms] the range of the bins must be positive and "
+               "finite, got %g.\n",
                range);
     return {};
   }
@@ -254,7 +258,8 @@ computeCentralityDistanceHistograms (const RowMajorMatrixXf &surface_distances, 
   }
   if (finite_centralities.empty ())
   {
-    PCL_ERROR ("[pcl::isomatch::computeCentralityDistanceHistograms] no point is reached from every reference point.\n");
+    PCL_ERROR (
+        "[pcl::isomatch::computeCentralityDistanceHistograms] no point is reached from every reference point.\n");
     return {};
   }
   // The C − 1 cuts between the classes: the centralities of ranks m·c / C.
@@ -294,7 +299,8 @@ normalisedGDMSpectrum (const Eigen::MatrixXf &gdm, int values)
   const Eigen::Index n = gdm.rows ();
   if (n < 1 || gdm.cols () != n || values < 1 || values > n || !gdm.allFinite ())
   {
-    PCL_ERROR ("[pcl::isomatch::normalisedGDMSpectrum] need a finite square matrix and 1 to N values, got %ld×%ld and %d values.\n",
+    PCL_ERROR ("[pcl::isomatch::normalisedGDMSpectrum] need a finite square matrix and 1 to N values, got %ld×%ld and "
+               "%d values.\n",
                static_cast<long> (n), static_cast<long> (gdm.cols ()), values);
     return {};
   }

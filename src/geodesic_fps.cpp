@@ -28,7 +28,7 @@ using Index = GeodesicGraph::Index;
 std::uint32_t
 drawBelow (std::mt19937 &generator, std::uint32_t bound)
 {
-  const std::uint32_t incomplete_block = (0u - bound) % bound;  // 2^32 mod bound
+  const std::uint32_t incomplete_block = (0u - bound) % bound; // 2^32 mod bound
   for (;;)
   {
     const auto draw = static_cast<std::uint32_t> (generator ());
@@ -123,7 +123,8 @@ nearbyBatches (const GeodesicGraph &graph, const std::vector<Index> &chosen)
   {
     const std::size_t id = batches.size ();
     std::vector<Index> batch, frontier;
-    for (std::size_t head = 0; batch.size () < static_cast<std::size_t> (BatchedShortestPaths::kSources) && remaining > 0;)
+    for (std::size_t head = 0;
+         batch.size () < static_cast<std::size_t> (BatchedShortestPaths::kSources) && remaining > 0;)
     {
       if (head == frontier.size ())
       {
@@ -168,7 +169,8 @@ GeodesicFPS::computeRows (std::vector<pcl::index_t> &reference_indices, Eigen::M
 {
   if (!graph_ || graph_->getNumberOfVertices () == 0)
   {
-    PCL_ERROR ("[pcl::isomatch::GeodesicFPS::compute] no graph, or an empty one; call setInputGraph () with the eSIG first.\n");
+    PCL_ERROR ("[pcl::isomatch::GeodesicFPS::compute] no graph, or an empty one; call setInputGraph () with the eSIG "
+               "first.\n");
     return false;
   }
   if (reference_points_ < 1)
@@ -187,12 +189,14 @@ GeodesicFPS::computeRows (std::vector<pcl::index_t> &reference_indices, Eigen::M
   dropped_vertices_ = vertices - sizes[largest];
   if (sizes[largest] < static_cast<std::size_t> (reference_points_))
   {
-    PCL_ERROR ("[pcl::isomatch::GeodesicFPS::compute] %d reference points requested, but the largest connected component has only %zu vertices; ask for fewer or sample the surface more densely.\n",
+    PCL_ERROR ("[pcl::isomatch::GeodesicFPS::compute] %d reference points requested, but the largest connected "
+               "component has only %zu vertices; ask for fewer or sample the surface more densely.\n",
                reference_points_, sizes[largest]);
     return false;
   }
   if (dropped_vertices_ > 0)
-    PCL_WARN ("[pcl::isomatch::GeodesicFPS::compute] the graph has %zu connected components; sampling the largest (%zu vertices) and dropping %zu vertices.\n",
+    PCL_WARN ("[pcl::isomatch::GeodesicFPS::compute] the graph has %zu connected components; sampling the largest (%zu "
+              "vertices) and dropping %zu vertices.\n",
               sizes.size (), sizes[largest], dropped_vertices_);
 
   const GeodesicGraph component = graph_->inducedSubgraph (vertex_of);
@@ -202,7 +206,8 @@ GeodesicFPS::computeRows (std::vector<pcl::index_t> &reference_indices, Eigen::M
   if (surface_distances)
   {
     surface_distances->resize (reference_points_, static_cast<Eigen::Index> (vertices));
-    detail::adviseHugePages (surface_distances->data (), sizeof (float) * static_cast<std::size_t> (surface_distances->size ()));
+    detail::adviseHugePages (surface_distances->data (),
+                             sizeof (float) * static_cast<std::size_t> (surface_distances->size ()));
   }
   gdm = sampleWithGDM (component, vertex_of, chosen, surface_distances);
   // Vertices of the other components stay unreachable.
@@ -229,7 +234,7 @@ GeodesicFPS::sampleWithGDM (const GeodesicGraph &component, const std::vector<In
   std::vector<std::vector<Index>> batches;
   std::vector<Index> order;
   Eigen::MatrixXf gdm (n, n);
-#pragma omp parallel num_threads (threads_)
+#pragma omp parallel num_threads(threads_)
   {
 #pragma omp single
     {
@@ -245,7 +250,7 @@ GeodesicFPS::sampleWithGDM (const GeodesicGraph &component, const std::vector<In
     }
     BatchedShortestPaths batch (component);
     std::vector<Index> sources;
-#pragma omp for schedule (dynamic, 1)
+#pragma omp for schedule(dynamic, 1)
     for (std::ptrdiff_t b = 0; b < static_cast<std::ptrdiff_t> (batches.size ()); ++b)
     {
       const std::vector<Index> &rows = batches[static_cast<std::size_t> (b)];
@@ -270,7 +275,7 @@ GeodesicFPS::sampleWithGDM (const GeodesicGraph &component, const std::vector<In
 #pragma omp single
     order = rowOrder (row_distances);
     // Entry (s, t) and (t, s) from the row of whichever of s and t comes first in the order.
-#pragma omp for schedule (dynamic, 8)
+#pragma omp for schedule(dynamic, 8)
     for (Eigen::Index k = 0; k < n; ++k)
     {
       const Index s = order[k];

@@ -21,12 +21,11 @@ constexpr GeodesicGraph::Index kUnlisted = std::numeric_limits<GeodesicGraph::In
 GeodesicGraph::GeodesicGraph () = default;
 
 GeodesicGraph::GeodesicGraph (std::vector<Index> &&offsets, std::vector<Arc> &&arcs)
-  : offsets_ (std::move (offsets)), arcs_ (std::move (arcs))
+    : offsets_ (std::move (offsets)), arcs_ (std::move (arcs))
 {}
 
 GeodesicGraph
-GeodesicGraph::fromEdges (std::size_t vertices, const std::vector<Edge> &edges,
-                          const std::vector<float> &weights)
+GeodesicGraph::fromEdges (std::size_t vertices, const std::vector<Edge> &edges, const std::vector<float> &weights)
 {
   if (edges.size () != weights.size ())
   {
@@ -49,14 +48,16 @@ GeodesicGraph::fromEdges (std::size_t vertices, const std::vector<Edge> &edges,
     const auto [u, v] = edges[e];
     if (u >= vertices || v >= vertices)
     {
-      PCL_ERROR ("[pcl::isomatch::GeodesicGraph::fromEdges] edge %zu (%u, %u) names a vertex beyond the %zu vertices.\n",
-                 e, u, v, vertices);
+      PCL_ERROR (
+          "[pcl::isomatch::GeodesicGraph::fromEdges] edge %zu (%u, %u) names a vertex beyond the %zu vertices.\n", e, u,
+          v, vertices);
       return {};
     }
     // Dijkstra needs non-negative lengths.
     if (!std::isfinite (weights[e]) || weights[e] < 0.f)
     {
-      PCL_ERROR ("[pcl::isomatch::GeodesicGraph::fromEdges] edge %zu has length %g; lengths must be finite and non-negative.\n",
+      PCL_ERROR ("[pcl::isomatch::GeodesicGraph::fromEdges] edge %zu has length %g; lengths must be finite and "
+                 "non-negative.\n",
                  e, weights[e]);
       return {};
     }
@@ -90,7 +91,8 @@ GeodesicGraph::inducedSubgraph (const std::vector<Index> &vertices) const
   {
     if (vertices[i] >= n || renumbered[vertices[i]] != kUnlisted)
     {
-      PCL_ERROR ("[pcl::isomatch::GeodesicGraph::inducedSubgraph] vertex %u is not one of the %zu vertices or is listed twice.\n",
+      PCL_ERROR ("[pcl::isomatch::GeodesicGraph::inducedSubgraph] vertex %u is not one of the %zu vertices or is "
+                 "listed twice.\n",
                  vertices[i], n);
       return {};
     }

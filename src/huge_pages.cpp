@@ -23,8 +23,8 @@ adviseHugePages (const void *data, std::size_t bytes)
   if (end > begin)
     madvise (reinterpret_cast<void *> (begin), end - begin, MADV_HUGEPAGE);
 #else
-  (void) data;
-  (void) bytes;
+  (void)data;
+  (void)bytes;
 #endif
 }
 } // namespace detail

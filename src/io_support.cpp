@@ -85,8 +85,7 @@ plyScalarSize (const std::string &type)
 } // namespace
 
 bool
-readPlyHeader (const std::string &path, const std::string &what, PlyHeader &header,
-               std::string &error)
+readPlyHeader (const std::string &path, const std::string &what, PlyHeader &header, std::string &error)
 {
   const std::string prefix = "cannot read " + what + " '" + path + "': ";
   std::ifstream stream (path, std::ios::binary);

@@ -46,8 +46,7 @@ struct PlyHeader
   * \param[out] error one line (what, which file, what to do), set when false is returned
   */
 bool
-readPlyHeader (const std::string &path, const std::string &what, PlyHeader &header,
-               std::string &error);
+readPlyHeader (const std::string &path, const std::string &what, PlyHeader &header, std::string &error);
 
 /** \brief Silences PCL's console while alive.
   *

@@ -58,7 +58,8 @@ assembleCotangentLaplacian (const Eigen::Matrix3Xd &positions, const std::vector
   std::vector<double> part_area (count, 0.0);
   for (std::size_t t = 0; t < triangles.size (); ++t)
     if (areas[t] > min_area)
-      part_area[static_cast<std::size_t> (findRoot (parent, triangles[t].corners[0]))] += areas[t] * triangles[t].weight;
+      part_area[static_cast<std::size_t> (findRoot (parent, triangles[t].corners[0]))] +=
+          areas[t] * triangles[t].weight;
   int largest = -1;
   for (std::size_t v = 0; v < count; ++v)
     if (part_area[v] > 0.0)

@@ -39,8 +39,16 @@ public:
 
   explicit ShiftInvertOperation (const SparseMatrix &matrix) : matrix_ (matrix) {}
 
-  Eigen::Index rows () const { return matrix_.rows (); }
-  Eigen::Index cols () const { return matrix_.cols (); }
+  Eigen::Index
+  rows () const
+  {
+    return matrix_.rows ();
+  }
+  Eigen::Index
+  cols () const
+  {
+    return matrix_.cols ();
+  }
 
   void
   set_shift (double sigma)
@@ -62,7 +70,11 @@ public:
     return static_cast<long> ((d.array () < 0.0).count ());
   }
 
-  bool succeeded () const { return factorisation_.info () == Eigen::Success; }
+  bool
+  succeeded () const
+  {
+    return factorisation_.info () == Eigen::Success;
+  }
 
   void
   perform_op (const double *x_in, double *y_out) const
@@ -80,10 +92,10 @@ private:
 struct Slice
 {
   double shift = 0.0, low = 0.0, high = 0.0;
-  int wanted = 0;  // pairs asked of Lanczos
+  int wanted = 0; // pairs asked of Lanczos
   Eigen::VectorXd values;
   Eigen::MatrixXd vectors;
-  std::vector<Eigen::Index> inside;  // columns of values in [low, high)
+  std::vector<Eigen::Index> inside; // columns of values in [low, high)
   bool converged = false;
 };
 
@@ -147,11 +159,11 @@ computeLaplacianEigenpairs (const LaplaceBeltramiOperator &laplacian, int count,
   {
     bounds = two ? std::vector<double>{0.5 * cut, cut} : std::vector<double>{cut};
     below.assign (bounds.size (), -1);
-#pragma omp parallel for num_threads (static_cast<int> (bounds.size ())) schedule (static, 1)
+#pragma omp parallel for num_threads(static_cast <int> (bounds.size())) schedule(static, 1)
     for (int b = 0; b < static_cast<int> (bounds.size ()); ++b)
       below[static_cast<std::size_t> (b)] = eigenvaluesBelow (standard, bounds[static_cast<std::size_t> (b)]);
     if (std::find (below.begin (), below.end (), -1L) != below.end ())
-      cut *= 1.001;  // a bound on an eigenvalue: move off it
+      cut *= 1.001; // a bound on an eigenvalue: move off it
     else if (below.back () < count)
       cut *= std::max (1.1, kWeylMargin * count / std::max (below.back (), 1L));
     else
@@ -178,7 +190,7 @@ computeLaplacianEigenpairs (const LaplaceBeltramiOperator &laplacian, int count,
   std::vector<bool> pending (slices.size (), true);
   for (int round = 0; round < kRounds && std::find (pending.begin (), pending.end (), true) != pending.end (); ++round)
   {
-#pragma omp parallel for num_threads (static_cast<int> (slices.size ())) schedule (static, 1)
+#pragma omp parallel for num_threads(static_cast <int> (slices.size())) schedule(static, 1)
     for (int s = 0; s < static_cast<int> (slices.size ()); ++s)
       if (pending[static_cast<std::size_t> (s)])
         solveSlice (standard, slices[static_cast<std::size_t> (s)]);

@@ -80,24 +80,14 @@ class AssignmentSolver
 {
 public:
   AssignmentSolver (const RowMajorMatrixXf &cost, float cost_spread, Workspace &workspace)
-  : kernels_ (detail::assignmentKernels (detail::bestInstructionSet ()))
-  , n_ (static_cast<int> (cost.rows ()))
-  , cost_ (cost.data ())
-  , spread_ (cost_spread)
-  , price_ (workspace.price.data ())
-  , completed_price_ (workspace.completed_price.data ())
-  , completed_x_ (workspace.completed_row_to_column.data ())
-  , v_ (workspace.column_potential.data ())
-  , x_ (workspace.row_to_column.data ())
-  , y_ (workspace.column_to_row.data ())
-  , free_ (workspace.free_rows.data ())
-  , slack_ (workspace.slack.data ())
-  , open_distance_ (workspace.open_distance.data ())
-  , open_potential_ (workspace.open_potential.data ())
-  , settled_distance_ (workspace.settled_distance.data ())
-  , pred_ (workspace.predecessor.data ())
-  , order_ (workspace.column_order.data ())
-  , settled_ (workspace.settled_columns.data ())
+      : kernels_ (detail::assignmentKernels (detail::bestInstructionSet ())), n_ (static_cast<int> (cost.rows ())),
+        cost_ (cost.data ()), spread_ (cost_spread), price_ (workspace.price.data ()),
+        completed_price_ (workspace.completed_price.data ()), completed_x_ (workspace.completed_row_to_column.data ()),
+        v_ (workspace.column_potential.data ()), x_ (workspace.row_to_column.data ()),
+        y_ (workspace.column_to_row.data ()), free_ (workspace.free_rows.data ()), slack_ (workspace.slack.data ()),
+        open_distance_ (workspace.open_distance.data ()), open_potential_ (workspace.open_potential.data ()),
+        settled_distance_ (workspace.settled_distance.data ()), pred_ (workspace.predecessor.data ()),
+        order_ (workspace.column_order.data ()), settled_ (workspace.settled_columns.data ())
   {}
 
   /** Runs the phases; returns the row → column assignment in the workspace. */
@@ -148,8 +138,7 @@ private:
       }
     };
     bool completed_a_phase = false;
-    for (float epsilon = spread_ * kFirstEpsilon;;
-         epsilon = std::max (epsilon / kEpsilonFactor, last_epsilon))
+    for (float epsilon = spread_ * kFirstEpsilon;; epsilon = std::max (epsilon / kEpsilonFactor, last_epsilon))
     {
       if (completed_a_phase)
       {
@@ -258,8 +247,7 @@ private:
     double *const open = open_distance_;
     std::fill (open, open + n, kInfinity);
     std::copy (v_, v_ + n, open_potential_);
-    Nearest nearest =
-        kernels_.relax_and_find_nearest (row (f), open_potential_, 0., f, order_, open, pred_, n);
+    Nearest nearest = kernels_.relax_and_find_nearest (row (f), open_potential_, 0., f, order_, open, pred_, n);
     int settled_count = 0;
     int sink;
     while (true)
@@ -278,8 +266,7 @@ private:
       // (i, j) relative to i's tight column j1.
       const int i = y_[j1];
       const double offset = row (i)[j1] - v_[j1] - nearest.distance;
-      nearest = kernels_.relax_and_find_nearest (row (i), open_potential_, offset, i, order_, open,
-                                                 pred_, n);
+      nearest = kernels_.relax_and_find_nearest (row (i), open_potential_, offset, i, order_, open, pred_, n);
     }
 
     // Lower the potential of each column settled at distance d by (sink distance − d): reduced
@@ -329,8 +316,8 @@ shapeOf (const RowMajorMatrixXf &cost)
 } // namespace
 
 bool
-solveLinearAssignment (const RowMajorMatrixXf &cost, std::vector<int> &row_to_column,
-                       double &total_cost, std::string &error)
+solveLinearAssignment (const RowMajorMatrixXf &cost, std::vector<int> &row_to_column, double &total_cost,
+                       std::string &error)
 {
   if (cost.rows () == 0 || cost.cols () == 0)
   {
@@ -339,12 +326,10 @@ solveLinearAssignment (const RowMajorMatrixXf &cost, std::vector<int> &row_to_co
   }
   if (cost.rows () != cost.cols ())
   {
-    error = "cost matrix is " + shapeOf (cost) +
-            "; the assignment needs a square matrix (as many rows as columns)";
+    error = "cost matrix is " + shapeOf (cost) + "; the assignment needs a square matrix (as many rows as columns)";
     return false;
   }
-  const detail::ValueRange range =
-      detail::valueRange (cost.data (), static_cast<std::size_t> (cost.size ()));
+  const detail::ValueRange range = detail::valueRange (cost.data (), static_cast<std::size_t> (cost.size ()));
   if (!range.finite ())
   {
     Eigen::Index bad_row = 0, bad_column = 0;

@@ -121,8 +121,9 @@ readTextFile (const std::string &path, const char *format, std::string &text, st
   if (stream.bad ())
     return fail (error, path, "reading failed midway; check the disk and try again");
   if (text.find ('\0') != std::string::npos)
-    return fail (error, path, std::string ("it holds binary data, not a text ") + format +
-                                  " file; check that the extension matches the content");
+    return fail (error, path,
+                 std::string ("it holds binary data, not a text ") + format +
+                     " file; check that the extension matches the content");
   return true;
 }
 
@@ -148,13 +149,14 @@ readOff (const std::string &path, pcl::PolygonMesh &mesh, std::string &error)
   const std::string_view keyword = tokens.front ();
   const std::size_t off = keyword.find ("OFF");
   const std::string_view prefix = keyword.substr (0, off == std::string_view::npos ? 0 : off);
-  if (off == std::string_view::npos ||
-      prefix.find_first_not_of ("STCN4n") != std::string_view::npos)
-    return fail (error, path, "not an OFF file (the first line must be the OFF keyword); "
-                              "check that the extension matches the content");
+  if (off == std::string_view::npos || prefix.find_first_not_of ("STCN4n") != std::string_view::npos)
+    return fail (error, path,
+                 "not an OFF file (the first line must be the OFF keyword); "
+                 "check that the extension matches the content");
   if (prefix.find_first_of ("4n") != std::string_view::npos)
-    return fail (error, path, "the 4OFF and nOFF variants (homogeneous or n-dimensional "
-                              "coordinates) are not supported; export a 3D OFF, PLY or OBJ");
+    return fail (error, path,
+                 "the 4OFF and nOFF variants (homogeneous or n-dimensional "
+                 "coordinates) are not supported; export a 3D OFF, PLY or OBJ");
 
   // The counts follow the keyword on its line (even glued to it) or open the next line.
   std::vector<std::string_view> counts;
@@ -170,30 +172,32 @@ readOff (const std::string &path, pcl::PolygonMesh &mesh, std::string &error)
     splitTokens (line, counts);
   }
   long long vertex_count = -1, face_count = -1;
-  if (counts.size () < 2 || !parseNumber (counts[0], vertex_count) ||
-      !parseNumber (counts[1], face_count) || vertex_count < 0 || face_count < 0)
-    return fail (error, path, lineLabel (lines) + "expected the counts 'vertices faces edges'; "
-                              "fix the header or export the mesh again");
+  if (counts.size () < 2 || !parseNumber (counts[0], vertex_count) || !parseNumber (counts[1], face_count) ||
+      vertex_count < 0 || face_count < 0)
+    return fail (error, path,
+                 lineLabel (lines) + "expected the counts 'vertices faces edges'; "
+                                     "fix the header or export the mesh again");
   // Every vertex and face takes more than one byte, so larger counts mean a corrupt header.
-  if (static_cast<unsigned long long> (vertex_count) + static_cast<unsigned long long> (face_count) >
-      text.size ())
-    return fail (error, path, "the header announces " + std::to_string (vertex_count) +
-                                  " vertices and " + std::to_string (face_count) +
-                                  " faces, more than the file can hold; it is truncated or corrupt");
+  if (static_cast<unsigned long long> (vertex_count) + static_cast<unsigned long long> (face_count) > text.size ())
+    return fail (error, path,
+                 "the header announces " + std::to_string (vertex_count) + " vertices and " +
+                     std::to_string (face_count) + " faces, more than the file can hold; it is truncated or corrupt");
 
   pcl::PointCloud<pcl::PointXYZ> vertices;
   vertices.reserve (static_cast<std::size_t> (vertex_count));
   for (long long i = 0; i < vertex_count; ++i)
   {
     if (!lines.next (line))
-      return fail (error, path, "truncated: it ends after " + std::to_string (i) + " of " +
-                                    std::to_string (vertex_count) + " vertices; export it again");
+      return fail (error, path,
+                   "truncated: it ends after " + std::to_string (i) + " of " + std::to_string (vertex_count) +
+                       " vertices; export it again");
     splitTokens (line, tokens);
     pcl::PointXYZ p;
     if (tokens.size () < 3 || !parseNumber (tokens[0], p.x) || !parseNumber (tokens[1], p.y) ||
         !parseNumber (tokens[2], p.z))
-      return fail (error, path, lineLabel (lines) + "vertex " + std::to_string (i) +
-                                    " needs three numbers x y z; fix the line or export the mesh again");
+      return fail (error, path,
+                   lineLabel (lines) + "vertex " + std::to_string (i) +
+                       " needs three numbers x y z; fix the line or export the mesh again");
     vertices.push_back (p);
   }
 
@@ -202,28 +206,32 @@ readOff (const std::string &path, pcl::PolygonMesh &mesh, std::string &error)
   for (long long f = 0; f < face_count; ++f)
   {
     if (!lines.next (line))
-      return fail (error, path, "truncated: it ends after " + std::to_string (f) + " of " +
-                                    std::to_string (face_count) + " faces; export it again");
+      return fail (error, path,
+                   "truncated: it ends after " + std::to_string (f) + " of " + std::to_string (face_count) +
+                       " faces; export it again");
     splitTokens (line, tokens);
     long long corners = 0;
     if (!parseNumber (tokens[0], corners) || corners < 3)
-      return fail (error, path, lineLabel (lines) + "face " + std::to_string (f) +
-                                    " must start with its vertex count, at least 3; fix the face or export the mesh again");
+      return fail (error, path,
+                   lineLabel (lines) + "face " + std::to_string (f) +
+                       " must start with its vertex count, at least 3; fix the face or export the mesh again");
     if (static_cast<long long> (tokens.size ()) < corners + 1)
-      return fail (error, path, lineLabel (lines) + "face " + std::to_string (f) + " announces " +
-                                    std::to_string (corners) + " vertices but lists fewer; fix the face or export the mesh again");
+      return fail (error, path,
+                   lineLabel (lines) + "face " + std::to_string (f) + " announces " + std::to_string (corners) +
+                       " vertices but lists fewer; fix the face or export the mesh again");
     pcl::Vertices face;
     for (long long c = 1; c <= corners; ++c)
     {
       long long index = 0;
       if (!parseNumber (tokens[c], index))
-        return fail (error, path, lineLabel (lines) + "face " + std::to_string (f) + ": '" +
-                                      std::string (tokens[c]) + "' is not a vertex index");
+        return fail (error, path,
+                     lineLabel (lines) + "face " + std::to_string (f) + ": '" + std::string (tokens[c]) +
+                         "' is not a vertex index");
       if (index < 0 || index >= vertex_count)
-        return fail (error, path, lineLabel (lines) + "face " + std::to_string (f) +
-                                      " refers to vertex " + std::to_string (index) +
-                                      ", but the vertices are numbered 0 to " +
-                                      std::to_string (vertex_count - 1) + "; fix the face or export the mesh again");
+        return fail (error, path,
+                     lineLabel (lines) + "face " + std::to_string (f) + " refers to vertex " + std::to_string (index) +
+                         ", but the vertices are numbered 0 to " + std::to_string (vertex_count - 1) +
+                         "; fix the face or export the mesh again");
       face.vertices.push_back (static_cast<pcl::index_t> (index));
     }
     mesh.polygons.push_back (std::move (face));
@@ -251,14 +259,16 @@ readObj (const std::string &path, pcl::PolygonMesh &mesh, std::string &error)
       pcl::PointXYZ p;
       if (tokens.size () < 4 || !parseNumber (tokens[1], p.x) || !parseNumber (tokens[2], p.y) ||
           !parseNumber (tokens[3], p.z))
-        return fail (error, path, lineLabel (lines) + "a 'v' line needs three numbers x y z; "
-                                  "fix the line or export the mesh again");
+        return fail (error, path,
+                     lineLabel (lines) + "a 'v' line needs three numbers x y z; "
+                                         "fix the line or export the mesh again");
       vertices.push_back (p);
     }
     else if (tokens.front () == "f")
     {
       if (tokens.size () < 4)
-        return fail (error, path, lineLabel (lines) + "a face needs at least 3 vertices; fix the face or export the mesh again");
+        return fail (error, path,
+                     lineLabel (lines) + "a face needs at least 3 vertices; fix the face or export the mesh again");
       pcl::Vertices face;
       for (std::size_t c = 1; c < tokens.size (); ++c)
       {
@@ -266,16 +276,17 @@ readObj (const std::string &path, pcl::PolygonMesh &mesh, std::string &error)
         const std::string_view reference = tokens[c].substr (0, tokens[c].find ('/'));
         long long index = 0;
         if (!parseNumber (reference, index) || index == 0)
-          return fail (error, path, lineLabel (lines) + "'" + std::string (tokens[c]) +
-                                        "' is not a vertex reference (OBJ counts vertices from 1)");
+          return fail (error, path,
+                       lineLabel (lines) + "'" + std::string (tokens[c]) +
+                           "' is not a vertex reference (OBJ counts vertices from 1)");
         const long long defined = static_cast<long long> (vertices.size ());
         // Negative references count back from the last vertex defined so far.
         const long long resolved = index < 0 ? defined + index : index - 1;
         if (resolved < 0 || resolved >= defined)
-          return fail (error, path, lineLabel (lines) + "the face refers to vertex " +
-                                        std::to_string (index) + ", but only " +
-                                        std::to_string (defined) +
-                                        " vertices are defined before it; fix the face or export the mesh again");
+          return fail (error, path,
+                       lineLabel (lines) + "the face refers to vertex " + std::to_string (index) + ", but only " +
+                           std::to_string (defined) +
+                           " vertices are defined before it; fix the face or export the mesh again");
         face.vertices.push_back (static_cast<pcl::index_t> (resolved));
       }
       mesh.polygons.push_back (std::move (face));
@@ -313,8 +324,9 @@ finishMesh (const std::string &path, pcl::PolygonMesh &mesh, std::string &error)
       !detail::readField (mesh.cloud, "z", z))
     return fail (error, path, "its vertices have no numeric x, y, z coordinates; export the mesh again");
   if (mesh.polygons.empty ())
-    return fail (error, path, "it has no faces, so it is a point cloud, not a mesh; give a triangle "
-                              "mesh, or load the file as a cloud");
+    return fail (error, path,
+                 "it has no faces, so it is a point cloud, not a mesh; give a triangle "
+                 "mesh, or load the file as a cloud");
   const std::size_t vertex_count = x.size ();
   std::vector<pcl::Vertices> triangles;
   triangles.reserve (mesh.polygons.size ());
@@ -323,20 +335,22 @@ finishMesh (const std::string &path, pcl::PolygonMesh &mesh, std::string &error)
     const auto &corners = mesh.polygons[f].vertices;
     const std::string face = "face " + std::to_string (f);
     if (corners.size () < 3)
-      return fail (error, path, face + " has " + std::to_string (corners.size ()) +
-                                    " vertices; a face needs at least 3, fix it or export the mesh again");
+      return fail (error, path,
+                   face + " has " + std::to_string (corners.size ()) +
+                       " vertices; a face needs at least 3, fix it or export the mesh again");
     for (const auto index : corners)
     {
       const long long value = static_cast<long long> (index);
       if (value < 0 || static_cast<std::size_t> (value) >= vertex_count)
-        return fail (error, path, face + " refers to vertex " + std::to_string (value) +
-                                      ", but the vertices are numbered 0 to " +
-                                      std::to_string (static_cast<long long> (vertex_count) - 1) +
-                                      "; fix the face or export the mesh again");
+        return fail (error, path,
+                     face + " refers to vertex " + std::to_string (value) + ", but the vertices are numbered 0 to " +
+                         std::to_string (static_cast<long long> (vertex_count) - 1) +
+                         "; fix the face or export the mesh again");
       const auto vertex = static_cast<std::size_t> (value);
       if (!std::isfinite (x[vertex]) || !std::isfinite (y[vertex]) || !std::isfinite (z[vertex]))
-        return fail (error, path, face + " uses vertex " + std::to_string (vertex) +
-                                      ", whose coordinates are NaN or infinite; fix the mesh");
+        return fail (error, path,
+                     face + " uses vertex " + std::to_string (vertex) +
+                         ", whose coordinates are NaN or infinite; fix the mesh");
     }
     for (std::size_t c = 1; c + 1 < corners.size (); ++c)
     {

@@ -26,7 +26,19 @@ namespace
 // The header lines in the order PCL writes them; VERSION and VIEWPOINT may be left out.
 const std::array<std::string, 10> kKeywords = {"VERSION", "FIELDS", "SIZE",      "TYPE",   "COUNT",
                                                "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
-enum Keyword { kVersion, kFields, kSize, kType, kCount, kWidth, kHeight, kViewpoint, kPoints, kData };
+enum Keyword
+{
+  kVersion,
+  kFields,
+  kSize,
+  kType,
+  kCount,
+  kWidth,
+  kHeight,
+  kViewpoint,
+  kPoints,
+  kData
+};
 
 // PCL keeps data offsets in 32-bit integers; a 200,000-point PointNormal cloud takes 10 MB.
 constexpr unsigned long long kMostDataBytes = 1ull << 31;
@@ -97,8 +109,7 @@ parseValues (Keyword keyword, const std::vector<std::string> &values, PcdHeader 
   };
   switch (keyword)
   {
-  case kVersion:
-    return true;
+  case kVersion: return true;
   case kFields:
     header.names = values;
     if (!values.empty ())
@@ -166,9 +177,8 @@ parseValues (Keyword keyword, const std::vector<std::string> &values, PcdHeader 
 bool
 dataReadsAsHeader (std::ifstream &stream, std::string &reason)
 {
-  static const std::array<const char *, 12> pcl_keywords = {"#",      "VERSION", "FIELDS", "COLUMNS",
-                                                            "SIZE",   "TYPE",    "COUNT",  "WIDTH",
-                                                            "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+  static const std::array<const char *, 12> pcl_keywords = {
+      "#", "VERSION", "FIELDS", "COLUMNS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
   std::string line;
   while (std::getline (stream, line))
   {
@@ -205,9 +215,8 @@ parseHeaderLines (std::ifstream &stream, PcdHeader &header, std::string &reason)
       continue; // as PCL does; a line of blank space alone ends PCL's header, so it is refused below
     if (line.back () == '\r')
       line.pop_back ();
-    const bool printable = std::all_of (line.begin (), line.end (), [] (char c) {
-      return c == '\t' || (c >= 0x20 && c <= 0x7e);
-    });
+    const bool printable =
+        std::all_of (line.begin (), line.end (), [] (char c) { return c == '\t' || (c >= 0x20 && c <= 0x7e); });
     const std::vector<std::string> tokens = splitOnBlanks (line);
     if (!printable || tokens.empty ())
     {
@@ -228,7 +237,8 @@ parseHeaderLines (std::ifstream &stream, PcdHeader &header, std::string &reason)
     const std::size_t at = found - kKeywords.begin ();
     if (at < next)
     {
-      reason = "its " + tokens[0] + " line is repeated or out of order; a PCD header is VERSION, FIELDS, SIZE, "
+      reason = "its " + tokens[0] +
+               " line is repeated or out of order; a PCD header is VERSION, FIELDS, SIZE, "
                "TYPE, COUNT, WIDTH, HEIGHT, VIEWPOINT, POINTS, DATA";
       return false;
     }
@@ -280,8 +290,8 @@ checkDataSize (std::ifstream &stream, const PcdHeader &header, unsigned long lon
     stream.seekg (static_cast<std::streamoff> (std::min (header.data_start, file_size)));
     stream.read (reinterpret_cast<char *> (size_bytes), sizeof (size_bytes));
     const auto word = [&size_bytes] (int at) {
-      return static_cast<unsigned long long> (size_bytes[at]) | (size_bytes[at + 1] << 8) |
-             (size_bytes[at + 2] << 16) | (static_cast<unsigned long long> (size_bytes[at + 3]) << 24);
+      return static_cast<unsigned long long> (size_bytes[at]) | (size_bytes[at + 1] << 8) | (size_bytes[at + 2] << 16) |
+             (static_cast<unsigned long long> (size_bytes[at + 3]) << 24);
     };
     const unsigned long long packed = word (0), unpacked = word (4);
     if (stream.gcount () != sizeof (size_bytes) || packed > data_bytes - 8 || unpacked != declared)
@@ -294,7 +304,7 @@ checkDataSize (std::ifstream &stream, const PcdHeader &header, unsigned long lon
   // Binary data takes the point size per point, ascii at least one character per value.
   const bool fits = header.format == "binary_compressed" ? true
                     : header.format == "binary"          ? declared <= data_bytes
-                                                         : saturatingProduct (header.points, values_per_point) <= data_bytes;
+                                                : saturatingProduct (header.points, values_per_point) <= data_bytes;
   if (!fits)
   {
     reason = "the header announces " + std::to_string (header.points) + " points of " + std::to_string (point_size) +
@@ -341,8 +351,7 @@ readPcd (const std::string &path, pcl::PCLPointCloud2 &blob, std::string &reason
   reason = "wrong content, corrupt or truncated";
   try
   {
-    if (reader.readHeader (path, blob, origin, orientation, version, data_type, data_index) < 0 ||
-        blob.fields.empty ())
+    if (reader.readHeader (path, blob, origin, orientation, version, data_type, data_index) < 0 || blob.fields.empty ())
       return false;
     if (static_cast<std::size_t> (blob.width) * blob.height == 0)
       return true;

@@ -36,7 +36,8 @@ std::vector<PlanePoint>
 convexHull (std::vector<PlanePoint> points)
 {
   std::sort (points.begin (), points.end (), [] (const PlanePoint &a, const PlanePoint &b) {
-    return a.position.x () < b.position.x () || (a.position.x () == b.position.x () && a.position.y () < b.position.y ());
+    return a.position.x () < b.position.x () ||
+           (a.position.x () == b.position.x () && a.position.y () < b.position.y ());
   });
   std::vector<PlanePoint> hull (2 * points.size ());
   std::size_t size = 0;
@@ -62,9 +63,10 @@ convexHull (std::vector<PlanePoint> points)
 // and of the origin other than the origin, and two consecutive ones share a Voronoi vertex, which
 // is the Delaunay triangle (centre, a, b).
 void
-localDelaunayTriangles (int centre, const std::vector<PlanePoint> &neighbours, std::vector<LaplacianTriangle> &triangles)
+localDelaunayTriangles (int centre, const std::vector<PlanePoint> &neighbours,
+                        std::vector<LaplacianTriangle> &triangles)
 {
-  std::vector<PlanePoint> duals {{Eigen::Vector2d::Zero (), -1}};
+  std::vector<PlanePoint> duals{{Eigen::Vector2d::Zero (), -1}};
   for (const PlanePoint &q : neighbours)
     duals.push_back ({q.position / q.position.squaredNorm (), q.neighbour});
   const std::vector<PlanePoint> hull = convexHull (duals);
@@ -139,7 +141,8 @@ buildPointCloudLaplacian (const pcl::PointCloud<pcl::PointNormal> &cloud, int ne
     }
     localDelaunayTriangles (static_cast<int> (i), plane, triangles);
   }
-  const Eigen::Matrix3Xd positions = cloud.getMatrixXfMap (3, sizeof (pcl::PointNormal) / sizeof (float), 0).cast<double> ();
+  const Eigen::Matrix3Xd positions =
+      cloud.getMatrixXfMap (3, sizeof (pcl::PointNormal) / sizeof (float), 0).cast<double> ();
   assembleCotangentLaplacian (positions, triangles, laplacian);
   if (laplacian.vertices.empty ())
   {

@@ -29,16 +29,14 @@ prefetchArcs (const Arc *first)
   for (std::uintptr_t line = 0; line < 3; ++line)
     __builtin_prefetch (reinterpret_cast<const void *> (address + 64 * line));
 #else
-  (void) first;
+  (void)first;
 #endif
 }
 } // namespace
 
 ShortestPathSearch::ShortestPathSearch (const GeodesicGraph &graph)
-  : graph_ (graph)
-  , queue_ (graph.getNumberOfVertices ())
-  , labels_ (graph.getNumberOfVertices (), kUnreached)
-  , is_target_ (graph.getNumberOfVertices (), 0)
+    : graph_ (graph), queue_ (graph.getNumberOfVertices ()), labels_ (graph.getNumberOfVertices (), kUnreached),
+      is_target_ (graph.getNumberOfVertices (), 0)
 {}
 
 bool
@@ -104,7 +102,8 @@ ShortestPathSearch::distancesTo (Index source, const std::vector<Index> &targets
   return true;
 }
 
-template <typename SettledCallback> std::size_t
+template <typename SettledCallback>
+std::size_t
 ShortestPathSearch::run (Index source, float *labels, SettledCallback &&settled)
 {
   labels[source] = 0.f;

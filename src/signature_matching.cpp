@@ -20,15 +20,13 @@ shapeOf (const RowMajorMatrixXf &signature)
 bool
 holdsHistograms (const RowMajorMatrixXf &signature)
 {
-  const detail::ValueRange range =
-      detail::valueRange (signature.data (), static_cast<std::size_t> (signature.size ()));
+  const detail::ValueRange range = detail::valueRange (signature.data (), static_cast<std::size_t> (signature.size ()));
   return range.finite () && range.lowest >= 0.f;
 }
 } // namespace
 
 bool
-matchSignatures (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y, SignatureMatch &match,
-                 std::string &error)
+matchSignatures (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y, SignatureMatch &match, std::string &error)
 {
   if (x.size () == 0 || y.size () == 0)
   {

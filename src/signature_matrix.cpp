@@ -46,8 +46,8 @@ readSignatureField (const std::string &path, const char *field_name, RowMajorMat
       field = &f;
   if (field == nullptr || field->datatype != pcl::PCLPointField::FLOAT32 || field->count == 0)
   {
-    error = "'" + path + "' is a .pcd file but not a signature (no float field '" +
-            std::string (field_name) + "'); compute one with pcl_isomatch_signature";
+    error = "'" + path + "' is a .pcd file but not a signature (no float field '" + std::string (field_name) +
+            "'); compute one with pcl_isomatch_signature";
     return false;
   }
   const std::size_t rows = static_cast<std::size_t> (blob.width) * blob.height;
@@ -62,7 +62,8 @@ readSignatureField (const std::string &path, const char *field_name, RowMajorMat
   if (field->offset + sizeof (float) * bins > blob.point_step || width * blob.point_step > blob.row_step ||
       blob.data.size () < height * blob.row_step)
   {
-    error = "cannot read signature '" + path + "': its header's sizes do not match its data; it is corrupt, "
+    error = "cannot read signature '" + path +
+            "': its header's sizes do not match its data; it is corrupt, "
             "regenerate it with pcl_isomatch_signature";
     return false;
   }
@@ -118,7 +119,8 @@ loadSignature (const std::string &path, RowMajorMatrixXf &signature, std::string
   // larger values would overflow the χ² costs of matching.
   if (!(loaded.array () >= 0.f && loaded.array () <= 1.f).all ())
   {
-    error = "signature '" + path + "' holds bins that are negative, above 1, NaN or infinite (its histograms "
+    error = "signature '" + path +
+            "' holds bins that are negative, above 1, NaN or infinite (its histograms "
             "must be normalised); recompute it with pcl_isomatch_signature";
     return false;
   }

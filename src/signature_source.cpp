@@ -50,13 +50,14 @@ loadSignatureSurface (const std::string &path, const SignatureOptions &options, 
 } // namespace
 
 bool
-obtainSignature (const std::string &path, const SignatureOptions &options,
-                 RowMajorMatrixXf &signature, SignatureSourceReport &report, std::string &error)
+obtainSignature (const std::string &path, const SignatureOptions &options, RowMajorMatrixXf &signature,
+                 SignatureSourceReport &report, std::string &error)
 {
   report = SignatureSourceReport ();
   if (isSpectralSignatureFile (path))
   {
-    error = "'" + path + "' is a spectral signature, not a GDM histogram one; match it with -method spectral (the "
+    error = "'" + path +
+            "' is a spectral signature, not a GDM histogram one; match it with -method spectral (the "
             "default), or compute a GDM one with pcl_isomatch_signature -method gdm";
     return false;
   }

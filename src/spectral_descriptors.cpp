@@ -46,8 +46,8 @@ shapeDNADistance (const Eigen::VectorXd &a, const Eigen::VectorXd &b)
 }
 
 Eigen::MatrixXd
-heatKernelSignature (const LaplacianEigenpairs &eigenpairs, const std::vector<int> &rows,
-                     const Eigen::VectorXd &times, SpectralScale scale)
+heatKernelSignature (const LaplacianEigenpairs &eigenpairs, const std::vector<int> &rows, const Eigen::VectorXd &times,
+                     SpectralScale scale)
 {
   const Eigen::ArrayXd values = eigenpairs.values.array ().max (0.0) * eigenvalueFactor (eigenpairs, scale);
   Eigen::MatrixXd decay (values.size (), times.size ());

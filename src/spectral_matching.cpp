@@ -14,7 +14,8 @@ sameSpectrumLength (const SpectralSignature &a, const SpectralSignature &b, std:
   if (a.spectrum.size () == b.spectrum.size () && a.spectrum.size () > 0 && a.area > 0.0 && b.area > 0.0)
     return true;
   error = "spectral signatures with " + std::to_string (a.spectrum.size ()) + " and " +
-          std::to_string (b.spectrum.size ()) + " eigenvalues (or no area) cannot be compared; compute both with the "
+          std::to_string (b.spectrum.size ()) +
+          " eigenvalues (or no area) cannot be compared; compute both with the "
           "same settings";
   return false;
 }
@@ -22,7 +23,8 @@ sameSpectrumLength (const SpectralSignature &a, const SpectralSignature &b, std:
 double
 globalTerms (const SpectralSignature &a, const SpectralSignature &b, const SpectralMatchingWeights &weights)
 {
-  return weights.spectrum * shapeDNADistance (a.spectrum, b.spectrum) + weights.size * logSizeDifference (a.area, b.area);
+  return weights.spectrum * shapeDNADistance (a.spectrum, b.spectrum) +
+         weights.size * logSizeDifference (a.area, b.area);
 }
 } // namespace
 

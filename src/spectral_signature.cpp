@@ -115,7 +115,8 @@ describeSpectralSignatureParameters (const SpectralSignatureParameters &paramete
 {
   std::ostringstream line;
   line << "spectral_signature " << describeSignatureParameters (spectralReferenceParameters (parameters)) << " "
-       << describeSurfaceEigenpairs (parameters) << " " << describeRows (parameters) << " unit_area row_sum_1 shapedna=" << parameters.spectrum_eigenvalues
+       << describeSurfaceEigenpairs (parameters) << " " << describeRows (parameters)
+       << " unit_area row_sum_1 shapedna=" << parameters.spectrum_eigenvalues
        << " area=mesh,else_estimate_k=" << kDefaultAreaNeighbour;
   return line.str ();
 }
@@ -253,8 +254,7 @@ unpackSpectralSignature (const RowMajorMatrixXf &packed, SpectralSignature &sign
 bool
 saveSpectralSignature (const std::string &path, const SpectralSignature &signature, std::string &error)
 {
-  return detail::writeSignatureField (path, detail::kSpectralSignatureField, packSpectralSignature (signature),
-                                      error);
+  return detail::writeSignatureField (path, detail::kSpectralSignatureField, packSpectralSignature (signature), error);
 }
 
 bool
@@ -264,7 +264,8 @@ loadSpectralSignature (const std::string &path, SpectralSignature &signature, st
   if (detail::readPcdFieldNames (path, fields) &&
       std::find (fields.begin (), fields.end (), detail::kGDMSignatureField) != fields.end ())
   {
-    error = "'" + path + "' is a GDM histogram signature, not a spectral one; match it with -method gdm, or compute "
+    error = "'" + path +
+            "' is a GDM histogram signature, not a spectral one; match it with -method gdm, or compute "
             "a spectral one with pcl_isomatch_signature";
     return false;
   }

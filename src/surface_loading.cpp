@@ -41,15 +41,13 @@ surfaceError (const std::string &path, const std::string &reason)
 
 // Copies x, y, z, the normals and the curvature when the blob has them, whatever their type.
 bool
-toPointNormal (const pcl::PCLPointCloud2 &blob, pcl::PointCloud<pcl::PointNormal> &cloud,
-               bool &has_normals)
+toPointNormal (const pcl::PCLPointCloud2 &blob, pcl::PointCloud<pcl::PointNormal> &cloud, bool &has_normals)
 {
   std::vector<float> x, y, z, nx, ny, nz, curvature;
-  if (!detail::readField (blob, "x", x) || !detail::readField (blob, "y", y) ||
-      !detail::readField (blob, "z", z))
+  if (!detail::readField (blob, "x", x) || !detail::readField (blob, "y", y) || !detail::readField (blob, "z", z))
     return false;
-  has_normals = detail::readField (blob, "normal_x", nx) &&
-                detail::readField (blob, "normal_y", ny) && detail::readField (blob, "normal_z", nz);
+  has_normals = detail::readField (blob, "normal_x", nx) && detail::readField (blob, "normal_y", ny) &&
+                detail::readField (blob, "normal_z", nz);
   const bool has_curvature = detail::readField (blob, "curvature", curvature);
   cloud.resize (x.size ());
   for (std::size_t i = 0; i < x.size (); ++i)
@@ -116,9 +114,8 @@ checkExtent (const std::string &path, const pcl::PointCloud<pcl::PointNormal> &c
 }
 
 bool
-sampleMesh (const std::string &path, const SurfaceLoadingOptions &options,
-            pcl::PointCloud<pcl::PointNormal> &cloud, std::string &error,
-            SurfaceLoadingReport &report)
+sampleMesh (const std::string &path, const SurfaceLoadingOptions &options, pcl::PointCloud<pcl::PointNormal> &cloud,
+            std::string &error, SurfaceLoadingReport &report)
 {
   auto start = Clock::now ();
   pcl::PolygonMesh::Ptr mesh (new pcl::PolygonMesh);
@@ -142,7 +139,8 @@ sampleMesh (const std::string &path, const SurfaceLoadingOptions &options,
   }
   if (!sampled)
   {
-    error = "cannot sample mesh '" + path + "': its total area is zero (every face is degenerate); "
+    error = "cannot sample mesh '" + path +
+            "': its total area is zero (every face is degenerate); "
             "give a mesh with area";
     return false;
   }
@@ -153,9 +151,8 @@ sampleMesh (const std::string &path, const SurfaceLoadingOptions &options,
 }
 
 bool
-readCloud (const std::string &path, const SurfaceLoadingOptions &options,
-           pcl::PointCloud<pcl::PointNormal> &cloud, std::string &error,
-           SurfaceLoadingReport &report)
+readCloud (const std::string &path, const SurfaceLoadingOptions &options, pcl::PointCloud<pcl::PointNormal> &cloud,
+           std::string &error, SurfaceLoadingReport &report)
 {
   const std::string extension = lowercaseExtension (path);
   auto start = Clock::now ();
@@ -171,8 +168,8 @@ readCloud (const std::string &path, const SurfaceLoadingOptions &options,
   }
   if (!read)
   {
-    error = surfaceError (path, "not a readable " + std::string (extension == ".pcd" ? "PCD" : "PLY") +
-                                    " file (" + reason + "); export it again");
+    error = surfaceError (path, "not a readable " + std::string (extension == ".pcd" ? "PCD" : "PLY") + " file (" +
+                                    reason + "); export it again");
     return false;
   }
   pcl::PointCloud<pcl::PointNormal>::Ptr points (new pcl::PointCloud<pcl::PointNormal>);
@@ -190,7 +187,8 @@ readCloud (const std::string &path, const SurfaceLoadingOptions &options,
   });
   if (non_finite > 0)
     PCL_WARN ("[pcl::isomatch::loadSurface] Removed %zu of %zu points of '%s' with NaN or "
-              "infinite coordinates.\n", non_finite, total, path.c_str ());
+              "infinite coordinates.\n",
+              non_finite, total, path.c_str ());
 
   std::size_t bad_normals = 0;
   if (!has_normals && !points->empty ())
@@ -226,7 +224,8 @@ readCloud (const std::string &path, const SurfaceLoadingOptions &options,
     });
   if (bad_normals > 0)
     PCL_WARN ("[pcl::isomatch::loadSurface] Removed %zu of %zu points of '%s' whose normal is "
-              "zero, NaN or infinite.\n", bad_normals, total, path.c_str ());
+              "zero, NaN or infinite.\n",
+              bad_normals, total, path.c_str ());
   if (points->empty ())
   {
     error = surfaceError (path, "no point with finite coordinates and a valid normal remains (" +
@@ -242,9 +241,8 @@ readCloud (const std::string &path, const SurfaceLoadingOptions &options,
 } // namespace
 
 bool
-loadSurface (const std::string &path, const SurfaceLoadingOptions &options,
-             pcl::PointCloud<pcl::PointNormal> &cloud, std::string &error,
-             SurfaceLoadingReport *report)
+loadSurface (const std::string &path, const SurfaceLoadingOptions &options, pcl::PointCloud<pcl::PointNormal> &cloud,
+             std::string &error, SurfaceLoadingReport *report)
 {
   if (options.samples == 0)
   {
@@ -280,8 +278,7 @@ loadSurface (const std::string &path, const SurfaceLoadingOptions &options,
     if (extension == ".ply" && !detail::readPlyHeader (path, "surface", header, error))
       return false;
     const bool is_mesh = extension == ".obj" || extension == ".off" || header.faces > 0;
-    if (!(is_mesh ? sampleMesh (path, options, loaded, error, done)
-                  : readCloud (path, options, loaded, error, done)) ||
+    if (!(is_mesh ? sampleMesh (path, options, loaded, error, done) : readCloud (path, options, loaded, error, done)) ||
         !checkExtent (path, loaded, error))
       return false;
   }

@@ -35,14 +35,12 @@ SurfelSampling::compute (pcl::PointCloud<pcl::PointNormal> &output)
   surface_area_ = 0;
   if (!mesh_)
   {
-    PCL_ERROR ("[pcl::isomatch::%s::compute] No input mesh; call setInputMesh first!\n",
-               getClassName ().c_str ());
+    PCL_ERROR ("[pcl::isomatch::%s::compute] No input mesh; call setInputMesh first!\n", getClassName ().c_str ());
     return false;
   }
   if (samples_ == 0)
   {
-    PCL_ERROR ("[pcl::isomatch::%s::compute] The number of samples is 0; set at least 1!\n",
-               getClassName ().c_str ());
+    PCL_ERROR ("[pcl::isomatch::%s::compute] The number of samples is 0; set at least 1!\n", getClassName ().c_str ());
     return false;
   }
   std::vector<float> x, y, z;
@@ -78,7 +76,8 @@ SurfelSampling::compute (pcl::PointCloud<pcl::PointNormal> &output)
       if (value < 0 || static_cast<std::size_t> (value) >= vertex_count)
       {
         PCL_ERROR ("[pcl::isomatch::%s::compute] Face %zu refers to vertex %lld, but the mesh has "
-                   "%zu vertices!\n", getClassName ().c_str (), f, value, vertex_count);
+                   "%zu vertices!\n",
+                   getClassName ().c_str (), f, value, vertex_count);
         return false;
       }
     }
@@ -100,15 +99,16 @@ SurfelSampling::compute (pcl::PointCloud<pcl::PointNormal> &output)
     }
   }
   if (skipped_polygons > 0)
-    PCL_WARN ("[pcl::isomatch::%s::compute] Skipped %zu faces with fewer than 3 vertices.\n",
-              getClassName ().c_str (), skipped_polygons);
+    PCL_WARN ("[pcl::isomatch::%s::compute] Skipped %zu faces with fewer than 3 vertices.\n", getClassName ().c_str (),
+              skipped_polygons);
   if (non_finite_triangles > 0)
     PCL_WARN ("[pcl::isomatch::%s::compute] Skipped %zu triangles with NaN or infinite vertices.\n",
               getClassName ().c_str (), non_finite_triangles);
   if (!(total_area > 0) || !std::isfinite (total_area))
   {
     PCL_ERROR ("[pcl::isomatch::%s::compute] The mesh has no area to sample (%zu triangles, all "
-               "degenerate)!\n", getClassName ().c_str (), triangles.size ());
+               "degenerate)!\n",
+               getClassName ().c_str (), triangles.size ());
     return false;
   }
   // Rounding can put a draw at the very end of the range; it then belongs to the last triangle
@@ -123,8 +123,7 @@ SurfelSampling::compute (pcl::PointCloud<pcl::PointNormal> &output)
   {
     const double draw = uniformUnit (generator) * total_area;
     std::size_t t = static_cast<std::size_t> (
-        std::upper_bound (cumulative_area.begin (), cumulative_area.end (), draw) -
-        cumulative_area.begin ());
+        std::upper_bound (cumulative_area.begin (), cumulative_area.end (), draw) - cumulative_area.begin ());
     if (t > last_with_area)
       t = last_with_area;
     const Eigen::Vector3d a = position (triangles[t][0]);

@@ -117,7 +117,7 @@ sweepShortestPaths (const GeodesicGraph &graph, const std::vector<Index> &source
   if (set == InstructionSet::kAvx2)
     return sweepAvx2 (graph, labels.data (), stale.data ());
 #else
-  (void) set;
+  (void)set;
 #endif
   return sweepBaseline (graph, labels.data (), stale.data ());
 }

@@ -22,7 +22,7 @@ firstSlot (std::uint64_t key, std::size_t mask)
 } // namespace
 
 UniformGrid::UniformGrid (const std::vector<Eigen::Vector3f> &points, double cell_size)
-  : points_ (points), cell_size_ (cell_size)
+    : points_ (points), cell_size_ (cell_size)
 {
   if (points.empty ())
   {
@@ -165,8 +165,7 @@ UniformGrid::find (Key key) const
   if (table_.empty ())
     return kNone;
   const std::size_t mask = table_.size () - 1;
-  for (std::size_t slot = firstSlot (key, mask);;
-       slot = (slot + 1) & mask)
+  for (std::size_t slot = firstSlot (key, mask);; slot = (slot + 1) & mask)
   {
     if (table_[slot].first == key)
       return table_[slot].second;

@@ -63,12 +63,9 @@ processorRuns (InstructionSet set)
   __builtin_cpu_init ();
   switch (set)
   {
-  case InstructionSet::kAvx2:
-    return __builtin_cpu_supports ("avx2");
-  case InstructionSet::kAvx512:
-    return __builtin_cpu_supports ("avx512f");
-  case InstructionSet::kBaseline:
-    break;
+  case InstructionSet::kAvx2: return __builtin_cpu_supports ("avx2");
+  case InstructionSet::kAvx512: return __builtin_cpu_supports ("avx512f");
+  case InstructionSet::kBaseline: break;
   }
 #endif
   return set == InstructionSet::kBaseline;

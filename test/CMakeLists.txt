@@ -47,3 +47,22 @@ else()
     COMMAND ${CMAKE_COMMAND} -E echo "skipped: install liblemon-dev to check the solver against LEMON")
   set_tests_properties(LinearAssignment.NetworkSimplexOracleNeedsLEMON PROPERTIES DISABLED TRUE)
 endif()
+
+# The sources follow .clang-format. Its layout is that of clang-format 14 (Debian 12's); another
+# version may lay out a few lines differently, so without clang-format-14 the check is skipped.
+find_program(PCL_ISOMATCH_CLANG_FORMAT clang-format-14)
+file(GLOB_RECURSE PCL_ISOMATCH_FORMATTED_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/include/*.h ${PROJECT_SOURCE_DIR}/include/*.hpp
+  ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.h
+  ${PROJECT_SOURCE_DIR}/apps/*.cpp ${PROJECT_SOURCE_DIR}/apps/*.h
+  ${PROJECT_SOURCE_DIR}/test/*.cpp ${PROJECT_SOURCE_DIR}/test/*.h
+  ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.h
+  ${PROJECT_SOURCE_DIR}/fuzz/*.cpp ${PROJECT_SOURCE_DIR}/fuzz/*.h)
+if(PCL_ISOMATCH_CLANG_FORMAT)
+  add_test(NAME format.SourcesFollowClangFormat
+    COMMAND ${PCL_ISOMATCH_CLANG_FORMAT} --dry-run -Werror ${PCL_ISOMATCH_FORMATTED_SOURCES})
+else()
+  add_test(NAME format.SourcesFollowClangFormatNeedsClangFormat14
+    COMMAND ${CMAKE_COMMAND} -E echo "skipped: install clang-format-14 to check the layout")
+  set_tests_properties(format.SourcesFollowClangFormatNeedsClangFormat14 PROPERTIES DISABLED TRUE)
+endif()

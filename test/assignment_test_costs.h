@@ -107,15 +107,13 @@ ellipsoidSignature (int n, float b, float c, std::mt19937 &rng)
   std::vector<Eigen::Vector3f> points (static_cast<std::size_t> (n));
   for (auto &point : points)
   {
-    const Eigen::Vector3f direction =
-        Eigen::Vector3f (normal (rng), normal (rng), normal (rng)).normalized ();
+    const Eigen::Vector3f direction = Eigen::Vector3f (normal (rng), normal (rng), normal (rng)).normalized ();
     point = direction.cwiseProduct (Eigen::Vector3f (1.f, b, c));
   }
   Eigen::MatrixXf distance (n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j)
-      distance (i, j) =
-          (points[static_cast<std::size_t> (i)] - points[static_cast<std::size_t> (j)]).norm ();
+      distance (i, j) = (points[static_cast<std::size_t> (i)] - points[static_cast<std::size_t> (j)]).norm ();
   distance /= distance.maxCoeff ();
   pcl::isomatch::RowMajorMatrixXf signature = pcl::isomatch::RowMajorMatrixXf::Zero (n, 16);
   for (int i = 0; i < n; ++i)

@@ -21,12 +21,9 @@ instructionSetName (InstructionSet set)
 {
   switch (set)
   {
-  case InstructionSet::kAvx2:
-    return "AVX2";
-  case InstructionSet::kAvx512:
-    return "AVX512";
-  case InstructionSet::kBaseline:
-    break;
+  case InstructionSet::kAvx2: return "AVX2";
+  case InstructionSet::kAvx512: return "AVX512";
+  case InstructionSet::kBaseline: break;
   }
   return "Baseline";
 }
@@ -60,6 +57,6 @@ public:
   }
 };
 
-#define PCL_ISOMATCH_ON_EVERY_INSTRUCTION_SET(fixture)                                                           \
-  INSTANTIATE_TEST_SUITE_P (, fixture, ::testing::ValuesIn (pcl::isomatch::detail::compiledInstructionSets ()), \
+#define PCL_ISOMATCH_ON_EVERY_INSTRUCTION_SET(fixture)                                                                 \
+  INSTANTIATE_TEST_SUITE_P (, fixture, ::testing::ValuesIn (pcl::isomatch::detail::compiledInstructionSets ()),        \
                             EveryInstructionSet::parameterName)

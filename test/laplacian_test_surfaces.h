@@ -20,13 +20,15 @@ makeMesh (const std::vector<Eigen::Vector3d> &vertices, const std::vector<std::a
 {
   pcl::PointCloud<pcl::PointXYZ> cloud;
   for (const auto &v : vertices)
-    cloud.push_back (pcl::PointXYZ (static_cast<float> (v.x ()), static_cast<float> (v.y ()), static_cast<float> (v.z ())));
+    cloud.push_back (
+        pcl::PointXYZ (static_cast<float> (v.x ()), static_cast<float> (v.y ()), static_cast<float> (v.z ())));
   pcl::PolygonMesh mesh;
   pcl::toPCLPointCloud2 (cloud, mesh.cloud);
   for (const auto &t : triangles)
   {
     pcl::Vertices polygon;
-    polygon.vertices = {static_cast<pcl::index_t> (t[0]), static_cast<pcl::index_t> (t[1]), static_cast<pcl::index_t> (t[2])};
+    polygon.vertices = {static_cast<pcl::index_t> (t[0]), static_cast<pcl::index_t> (t[1]),
+                        static_cast<pcl::index_t> (t[2])};
     mesh.polygons.push_back (polygon);
   }
   return mesh;
@@ -37,8 +39,8 @@ inline pcl::PolygonMesh
 icosphere (int levels)
 {
   const double g = (1.0 + std::sqrt (5.0)) / 2.0;
-  std::vector<Eigen::Vector3d> v = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
-                                    {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
+  std::vector<Eigen::Vector3d> v = {{-1, g, 0},  {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g},  {0, 1, g},
+                                    {0, -1, -g}, {0, 1, -g}, {g, 0, -1},  {g, 0, 1},  {-g, 0, -1}, {-g, 0, 1}};
   for (auto &p : v)
     p.normalize ();
   std::vector<std::array<int, 3>> t = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},

@@ -16,11 +16,11 @@
 
 namespace sampled_meshes
 {
+using laplacian_test::rolledSheet;
 using pcl::isomatch::computeSpectralSignature;
 using pcl::isomatch::SpectralSignature;
 using pcl::isomatch::SpectralSignatureParameters;
 using pcl::isomatch::SurfelSampling;
-using laplacian_test::rolledSheet;
 
 struct SampledMesh
 {

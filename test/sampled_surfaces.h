@@ -60,8 +60,8 @@ sampleCylinder (int points, float radius, unsigned seed)
   {
     const float angle = 2.f * kPi * uniform (generator);
     const float z = uniform (generator);
-    cloud->push_back (surfel (radius * std::cos (angle), radius * std::sin (angle), z,
-                              std::cos (angle), std::sin (angle), 0.f));
+    cloud->push_back (
+        surfel (radius * std::cos (angle), radius * std::sin (angle), z, std::cos (angle), std::sin (angle), 0.f));
   }
   return cloud;
 }
@@ -96,8 +96,8 @@ cylinderGeodesic (const pcl::PointNormal &p, const pcl::PointNormal &q, float ra
 inline double
 sphereGeodesic (const pcl::PointNormal &p, const pcl::PointNormal &q)
 {
-  const double dot = static_cast<double> (p.x) * q.x + static_cast<double> (p.y) * q.y +
-                     static_cast<double> (p.z) * q.z;
+  const double dot =
+      static_cast<double> (p.x) * q.x + static_cast<double> (p.y) * q.y + static_cast<double> (p.z) * q.z;
   return std::acos (std::clamp (dot, -1.0, 1.0));
 }
 } // namespace sampled_surfaces

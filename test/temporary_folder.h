@@ -23,8 +23,7 @@ temporaryFolder (const std::string &name)
   const std::filesystem::path base = configured != nullptr && *configured != '\0'
                                          ? std::filesystem::path (configured)
                                          : std::filesystem::temp_directory_path ();
-  const std::filesystem::path folder =
-      base / ("pcl_isomatch_" + name + "_" + std::to_string (::getpid ()));
+  const std::filesystem::path folder = base / ("pcl_isomatch_" + name + "_" + std::to_string (::getpid ()));
   std::filesystem::remove_all (folder);
   std::filesystem::create_directories (folder);
   return folder;

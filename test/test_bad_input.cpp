@@ -40,8 +40,8 @@ protected:
   void
   SetUp () override
   {
-    folder_ = pcl::isomatch::test::temporaryFolder (
-        std::string ("bad_input_") + ::testing::UnitTest::GetInstance ()->current_test_info ()->name ());
+    folder_ = pcl::isomatch::test::temporaryFolder (std::string ("bad_input_") +
+                                                    ::testing::UnitTest::GetInstance ()->current_test_info ()->name ());
     options_.surface.samples = 2000;
     options_.signature.reference_points = 16;
     options_.signature.threads = 1;
@@ -155,11 +155,11 @@ TEST_F (BadInput, NonFinitePointsAndBadNormalsAreDroppedWithoutChangingTheSignat
       pcl::PointNormal bad = (*clean)[i];
       switch (kind)
       {
-        case 0: bad.x = nan; break;
-        case 1: bad.z = -inf; break;
-        case 2: bad.normal_y = nan; break;
-        case 3: bad.getNormalVector3fMap ().setZero (); break;
-        default: bad.normal_x = inf; break;
+      case 0: bad.x = nan; break;
+      case 1: bad.z = -inf; break;
+      case 2: bad.normal_y = nan; break;
+      case 3: bad.getNormalVector3fMap ().setZero (); break;
+      default: bad.normal_x = inf; break;
       }
       dirty.push_back (bad);
     }
@@ -246,9 +246,9 @@ TEST_F (BadInput, DegenerateFacesAndUnusedVerticesOfAMeshGetNoSamples)
 {
   // One real triangle in z = 0; a zero-area sliver (collinear corners), a triangle with a repeated
   // corner, and a vertex far away that no face uses.
-  const std::string mesh = writeFile (folder_ / "degenerate.off",
-                                      "OFF\n7 3 0\n0 0 0\n1 0 0\n0 1 0\n2 0 0\n3 0 0\n4 0 0\n100 100 100\n"
-                                      "3 0 1 2\n3 3 4 5\n3 1 1 2\n");
+  const std::string mesh =
+      writeFile (folder_ / "degenerate.off", "OFF\n7 3 0\n0 0 0\n1 0 0\n0 1 0\n2 0 0\n3 0 0\n4 0 0\n100 100 100\n"
+                                             "3 0 1 2\n3 3 4 5\n3 1 1 2\n");
   Cloud cloud;
   std::string error;
   pcl::isomatch::SurfaceLoadingOptions options;
@@ -390,21 +390,31 @@ TEST_F (BadInput, HeadersDeclaringMoreThanTheFileHoldsAreRefusedBeforeAllocating
     std::string name, content, expected;
   };
   const std::vector<Case> cases = {
-      {"binary.pcd", pcd_header + "WIDTH 300000000\nHEIGHT 1\nPOINTS 300000000\nDATA binary\n0000", "announces 300000000 points"},
-      {"ascii.pcd", pcd_header + "WIDTH 300000000\nHEIGHT 1\nPOINTS 300000000\nDATA ascii\n0 0 0\n", "announces 300000000 points"},
-      {"compressed.pcd", pcd_header + "WIDTH 300000000\nHEIGHT 1\nPOINTS 300000000\nDATA binary_compressed\n00000000", "truncated or corrupt"},
-      {"count.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 300000000\nWIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA binary\n0000", "announces"},
+      {"binary.pcd", pcd_header + "WIDTH 300000000\nHEIGHT 1\nPOINTS 300000000\nDATA binary\n0000",
+       "announces 300000000 points"},
+      {"ascii.pcd", pcd_header + "WIDTH 300000000\nHEIGHT 1\nPOINTS 300000000\nDATA ascii\n0 0 0\n",
+       "announces 300000000 points"},
+      {"compressed.pcd", pcd_header + "WIDTH 300000000\nHEIGHT 1\nPOINTS 300000000\nDATA binary_compressed\n00000000",
+       "truncated or corrupt"},
+      {"count.pcd",
+       "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 300000000\nWIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA "
+       "binary\n0000",
+       "announces"},
       {"negative.pcd", pcd_header + "WIDTH -1\nHEIGHT 1\nPOINTS -1\nDATA binary\n0000", "not one non-negative number"},
-      {"compressed_sizes.pcd", pcd_header + "WIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA binary_compressed\n" +
-                                   std::string ("\x08\0\0\0\xff\xff\xff\xff", 8) + std::string (8, '\0'),
+      {"compressed_sizes.pcd",
+       pcd_header + "WIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA binary_compressed\n" +
+           std::string ("\x08\0\0\0\xff\xff\xff\xff", 8) + std::string (8, '\0'),
        "compressed data is truncated or corrupt"},
       // 2³² × 2³² points would wrap around to 0 in 64 bits.
       {"wrapping.pcd", pcd_header + "WIDTH 4294967296\nHEIGHT 4294967296\nPOINTS 3\nDATA binary\n0000", "is not WIDTH"},
-      {"wrapping.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 4611686018427387904\nproperty float x\n"
-                       "property float y\nproperty float z\nend_header\n0000", "more than the file's"},
-      {"wide.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 100\nproperty double x\nproperty double y\n"
-                   "property double z\nproperty double nx\nproperty double ny\nproperty double nz\nend_header\n" +
-                       std::string (200, '\0'),
+      {"wrapping.ply",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 4611686018427387904\nproperty float x\n"
+       "property float y\nproperty float z\nend_header\n0000",
+       "more than the file's"},
+      {"wide.ply",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 100\nproperty double x\nproperty double y\n"
+       "property double z\nproperty double nx\nproperty double ny\nproperty double nz\nend_header\n" +
+           std::string (200, '\0'),
        "at least 4800 bytes"},
   };
   const double before = peakMegabytes ();
@@ -440,8 +450,7 @@ TEST_F (BadInput, PcdHeadersPclWouldMisreadAreRefused)
       {"blank.pcd", fields + sizes + "  \n" + points + "DATA ascii\n" + one_point, "blank space only"},
       {"type.pcd", fields + "SIZE 4 4 3\nTYPE F F F\nCOUNT 1 1 1\n" + points + "DATA ascii\n" + one_point,
        "TYPE F with SIZE 3"},
-      {"letter.pcd", fields + "SIZE 4 4 4\nTYPE F F Q\nCOUNT 1 1 1\n" + points + "DATA ascii\n" + one_point,
-       "TYPE Q"},
+      {"letter.pcd", fields + "SIZE 4 4 4\nTYPE F F Q\nCOUNT 1 1 1\n" + points + "DATA ascii\n" + one_point, "TYPE Q"},
       {"zero_count.pcd", fields + "SIZE 4 4 4\nTYPE F F F\nCOUNT 1 0 1\n" + points + "DATA ascii\n" + one_point,
        "one positive number per field"},
       {"points.pcd", fields + sizes + "WIDTH 2\nHEIGHT 1\nPOINTS 0\nDATA binary\n" + std::string (24, '\0'),
@@ -452,8 +461,9 @@ TEST_F (BadInput, PcdHeadersPclWouldMisreadAreRefused)
       {"header_in_data.pcd", fields + sizes + points + "DATA binary\nPOINTS 99\n" + std::string (12, '\0'),
        "another header line"},
       // The uncompressed size must be what the points take: PCL copies that many bytes.
-      {"unpacked.pcd", fields + sizes + points + "DATA binary_compressed\n" +
-                           std::string ("\x04\0\0\0\0\0\0\0", 8) + std::string (4, '\0'),
+      {"unpacked.pcd",
+       fields + sizes + points + "DATA binary_compressed\n" + std::string ("\x04\0\0\0\0\0\0\0", 8) +
+           std::string (4, '\0'),
        "compressed data is truncated or corrupt"},
   };
   for (const auto &c : cases)
@@ -476,7 +486,8 @@ TEST_F (BadInput, SignatureFilesThatAreNotSignaturesAreNamed)
   std::string error;
   const std::string saved = path ("good.pcd");
   ASSERT_TRUE (pcl::isomatch::saveSignature (saved, good, error)) << error;
-  const std::string header = "VERSION 0.7\nFIELDS gdm_histogram\nSIZE 4\nTYPE F\nCOUNT 3\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n";
+  const std::string header =
+      "VERSION 0.7\nFIELDS gdm_histogram\nSIZE 4\nTYPE F\nCOUNT 3\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n";
   fs::copy_file (saved, path ("cut.pcd"));
   fs::resize_file (path ("cut.pcd"), dataStart (saved) + 20); // 4 rows of 12 bytes are announced
   struct Case
@@ -487,11 +498,16 @@ TEST_F (BadInput, SignatureFilesThatAreNotSignaturesAreNamed)
       {"nan.pcd", header + "0.5 nan 0\n1 0 0\n", "NaN"},
       {"negative.pcd", header + "0.5 -0.5 0\n1 0 0\n", "negative"},
       {"huge.pcd", header + "0.5 7e20 0\n1 0 0\n", "above 1"},
-      {"empty.pcd", "VERSION 0.7\nFIELDS gdm_histogram\nSIZE 4\nTYPE F\nCOUNT 3\nWIDTH 0\nHEIGHT 1\nPOINTS 0\nDATA ascii\n", "no histograms"},
-      {"integers.pcd", "VERSION 0.7\nFIELDS gdm_histogram\nSIZE 4\nTYPE I\nCOUNT 3\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 0 0\n", "not a signature"},
+      {"empty.pcd",
+       "VERSION 0.7\nFIELDS gdm_histogram\nSIZE 4\nTYPE F\nCOUNT 3\nWIDTH 0\nHEIGHT 1\nPOINTS 0\nDATA ascii\n",
+       "no histograms"},
+      {"integers.pcd",
+       "VERSION 0.7\nFIELDS gdm_histogram\nSIZE 4\nTYPE I\nCOUNT 3\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\n1 0 0\n",
+       "not a signature"},
       {"mesh.pcd", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "not a readable .pcd"},
       // A SIZE of 3 bytes for a float histogram: its bins would be read past each point.
-      {"small_size.pcd", "VERSION 0.7\nFIELDS gdm_histogram\nSIZE 3\nTYPE F\nCOUNT 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n0.5\n1\n",
+      {"small_size.pcd",
+       "VERSION 0.7\nFIELDS gdm_histogram\nSIZE 3\nTYPE F\nCOUNT 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n0.5\n1\n",
        "TYPE F with SIZE 3"},
       {"cut.pcd", "", "not a readable .pcd"},
   };

@@ -15,7 +15,6 @@
 using pcl::isomatch::chiSquareCostMatrix;
 using pcl::isomatch::chiSquareDistance;
 using pcl::isomatch::RowMajorMatrixXf;
-using pcl::isomatch::RowMajorMatrixXf;
 
 namespace
 {
@@ -124,8 +123,8 @@ TEST (ChiSquareCostMatrix, EqualsScalarFunctionBitForBit)
   std::mt19937 rng (3);
   // Bin counts on and off the vector width; row counts on and off it, and x and y of unequal size.
   for (const int bins : {1, 3, 8, 16, 17, 32, 64})
-    for (const auto &size : {std::pair<int, int> (1, 1), std::pair<int, int> (37, 53),
-                             std::pair<int, int> (64, 64), std::pair<int, int> (5, 130)})
+    for (const auto &size : {std::pair<int, int> (1, 1), std::pair<int, int> (37, 53), std::pair<int, int> (64, 64),
+                             std::pair<int, int> (5, 130)})
     {
       const RowMajorMatrixXf x = randomHistograms (size.first, bins, rng);
       const RowMajorMatrixXf y = randomHistograms (size.second, bins, rng);
@@ -153,8 +152,7 @@ TEST (ChiSquareCostMatrix, OneMatrixReusedForPairsOfEveryShapeKeepsTheBits)
                            std::pair<int, int> (64, 64)})
   {
     const bool counts = pair++ % 2 == 0;
-    const RowMajorMatrixXf x =
-        counts ? countHistograms (size.first, 16, rng) : randomHistograms (size.first, 16, rng);
+    const RowMajorMatrixXf x = counts ? countHistograms (size.first, 16, rng) : randomHistograms (size.first, 16, rng);
     const RowMajorMatrixXf y =
         counts ? countHistograms (size.second, 16, rng) : randomHistograms (size.second, 16, rng);
     cost.fill (std::numeric_limits<float>::quiet_NaN ());
@@ -185,14 +183,12 @@ TEST (ChiSquareCostMatrix, GroupsHoldTheRowsOfEqualValueInABin)
       ASSERT_EQ (groups.bin[static_cast<std::size_t> (g)], k);
       ASSERT_EQ (groups.value[static_cast<std::size_t> (g)], x (i, k));
       for (int other = 0; other < i; ++other)
-        EXPECT_EQ (groups.row_group[static_cast<std::size_t> (other * 16 + k)] == g,
-                   x (other, k) == x (i, k));
+        EXPECT_EQ (groups.row_group[static_cast<std::size_t> (other * 16 + k)] == g, x (other, k) == x (i, k));
     }
 }
 
 class ChiSquareCostMatrixKernel : public EveryInstructionSet
-{
-};
+{};
 PCL_ISOMATCH_ON_EVERY_INSTRUCTION_SET (ChiSquareCostMatrixKernel);
 
 TEST_P (ChiSquareCostMatrixKernel, EqualsScalarFunction)
@@ -204,14 +200,14 @@ TEST_P (ChiSquareCostMatrixKernel, EqualsScalarFunction)
   std::mt19937 rng (13);
   const InstructionSet set = GetParam ();
   for (const int bins : {1, 5, 16})
-    for (const auto &size : {std::pair<int, int> (1, 1), std::pair<int, int> (9, 70),
-                             std::pair<int, int> (64, 64), std::pair<int, int> (100, 37)})
+    for (const auto &size : {std::pair<int, int> (1, 1), std::pair<int, int> (9, 70), std::pair<int, int> (64, 64),
+                             std::pair<int, int> (100, 37)})
       for (const bool counts : {true, false})
       {
-        const RowMajorMatrixXf x = counts ? countHistograms (size.first, bins, rng)
-                                         : randomHistograms (size.first, bins, rng);
-        const RowMajorMatrixXf y = counts ? countHistograms (size.second, bins, rng)
-                                         : randomHistograms (size.second, bins, rng);
+        const RowMajorMatrixXf x =
+            counts ? countHistograms (size.first, bins, rng) : randomHistograms (size.first, bins, rng);
+        const RowMajorMatrixXf y =
+            counts ? countHistograms (size.second, bins, rng) : randomHistograms (size.second, bins, rng);
         BinGroups groups;
         groupByBinValue (x.data (), size.first, bins, groups);
         std::vector<float> y_by_bin (static_cast<std::size_t> (bins * size.second));

@@ -31,7 +31,8 @@ sortedQuantile (const std::vector<float> &sorted, double q)
   const double position = q * static_cast<double> (sorted.size () - 1);
   const auto below = static_cast<std::size_t> (position);
   const double fraction = position - static_cast<double> (below);
-  return sorted[below] + static_cast<float> (fraction) * (sorted[std::min (below + 1, sorted.size () - 1)] - sorted[below]);
+  return sorted[below] +
+         static_cast<float> (fraction) * (sorted[std::min (below + 1, sorted.size () - 1)] - sorted[below]);
 }
 
 /** An estimator of the surfels' eSIG with default settings. */
@@ -140,7 +141,7 @@ expectStatedAccuracy (const RelativeError &error)
 
 TEST (ESIGEstimation, PlaneDistancesAreEuclidean)
 {
-  const Cloud::Ptr cloud = samplePlane (10000, 7);  // spacing ≈ 0.01
+  const Cloud::Ptr cloud = samplePlane (10000, 7); // spacing ≈ 0.01
   const GeodesicGraph graph = buildESIG (cloud);
   EXPECT_EQ (componentCount (graph), 1u);
   expectStatedAccuracy (geodesicError (*cloud, graph, 0.1, planeDistance));
@@ -171,17 +172,17 @@ TEST (ESIGEstimation, MoreNeighboursGiveShorterDetours)
 TEST (ESIGEstimation, CylinderDistancesAreUnrolledDistances)
 {
   constexpr float radius = 0.25f;
-  const Cloud::Ptr cloud = sampleCylinder (15000, radius, 7);  // spacing ≈ 0.01
+  const Cloud::Ptr cloud = sampleCylinder (15000, radius, 7); // spacing ≈ 0.01
   const GeodesicGraph graph = buildESIG (cloud);
   EXPECT_EQ (componentCount (graph), 1u);
-  expectStatedAccuracy (geodesicError (
-      *cloud, graph, 0.1,
-      [] (const pcl::PointNormal &p, const pcl::PointNormal &q) { return cylinderGeodesic (p, q, radius); }));
+  expectStatedAccuracy (geodesicError (*cloud, graph, 0.1, [] (const pcl::PointNormal &p, const pcl::PointNormal &q) {
+    return cylinderGeodesic (p, q, radius);
+  }));
 }
 
 TEST (ESIGEstimation, SphereDistancesAreGreatCircles)
 {
-  const Cloud::Ptr cloud = sampleSphere (20000, 7);  // spacing ≈ 0.025
+  const Cloud::Ptr cloud = sampleSphere (20000, 7); // spacing ≈ 0.025
   const GeodesicGraph graph = buildESIG (cloud);
   EXPECT_EQ (componentCount (graph), 1u);
   expectStatedAccuracy (geodesicError (*cloud, graph, 0.3, sphereGeodesic));
@@ -210,7 +211,7 @@ TEST (ESIGEstimation, MatchesBruteForceConstruction)
     add (0.1f + 0.02f * static_cast<float> (i), 0.15f, 0.5f);
 
   constexpr int k = 6;
-  constexpr float max_angle = 0.9f;  // about 52°
+  constexpr float max_angle = 0.9f; // about 52°
   const std::size_t n = cloud->size ();
   const auto squared = [&] (std::size_t i, std::size_t j) {
     const Eigen::Vector3f d = (*cloud)[i].getVector3fMap () - (*cloud)[j].getVector3fMap ();
@@ -234,8 +235,8 @@ TEST (ESIGEstimation, MatchesBruteForceConstruction)
       const float length = std::sqrt (squared (i, j));
       if (length > radius[i] + radius[j])
         continue;
-      const float cosine = std::abs ((*cloud)[i].getNormalVector3fMap ().normalized ().dot (
-          (*cloud)[j].getNormalVector3fMap ().normalized ()));
+      const float cosine = std::abs (
+          (*cloud)[i].getNormalVector3fMap ().normalized ().dot ((*cloud)[j].getNormalVector3fMap ().normalized ()));
       if (cosine < std::cos (max_angle))
       {
         ++cut_by_normals;
@@ -308,7 +309,7 @@ TEST (ESIGEstimation, NormalCheckCutsPerpendicularSheets)
   // the two sheets are joined across it, with it they are not.
   std::mt19937 generator (5);
   Cloud::Ptr cloud (new Cloud);
-  constexpr int per_sheet = 4000;  // spacing ≈ 0.016, sphere radius ≈ 0.02
+  constexpr int per_sheet = 4000; // spacing ≈ 0.016, sphere radius ≈ 0.02
   for (int i = 0; i < per_sheet; ++i)
     cloud->push_back (surfel (0.01f + uniform (generator), uniform (generator), 0.f, 0.f, 0.f, 1.f));
   for (int i = 0; i < per_sheet; ++i)
@@ -398,7 +399,8 @@ TEST (ESIGEstimation, GridAndKdTreeGiveTheSameGraph)
   for (int i = 0; i < 1500; ++i)
     cloud->push_back (surfel (0.2f * uniform (generator), 0.2f * uniform (generator), 1.2f, 0.f, 0.f, 1.f));
   for (int i = 0; i < 8; ++i)
-    cloud->push_back (surfel (uniform (generator), uniform (generator), 3.f + 4.f * uniform (generator), 0.f, 0.f, 1.f));
+    cloud->push_back (
+        surfel (uniform (generator), uniform (generator), 3.f + 4.f * uniform (generator), 0.f, 0.f, 1.f));
   for (int copy = 0; copy < 9; ++copy)
     cloud->push_back ((*cloud)[5]);
   const Cloud::Ptr far = samplePlane (800, 43);
@@ -469,7 +471,7 @@ TEST (ESIGEstimation, RejectsInvalidInput)
   const Cloud::Ptr cloud = samplePlane (100, 29);
   GeodesicGraph graph = GeodesicGraph::fromEdges (1, {}, {});
   const auto fails = [&graph] (Estimation &esig) {
-    return !esig.compute (graph) && graph.getNumberOfVertices () == 1;  // untouched
+    return !esig.compute (graph) && graph.getNumberOfVertices () == 1; // untouched
   };
   {
     Estimation no_input;
@@ -483,16 +485,16 @@ TEST (ESIGEstimation, RejectsInvalidInput)
   }
   Estimation esig;
   esig.setInputCloud (cloud);
-  EXPECT_TRUE (fails (esig));  // no normals
+  EXPECT_TRUE (fails (esig)); // no normals
   esig.setInputNormals (samplePlane (99, 29));
-  EXPECT_TRUE (fails (esig));  // one normal short
+  EXPECT_TRUE (fails (esig)); // one normal short
   esig.setInputNormals (cloud);
   esig.setKSearch (100);
-  EXPECT_TRUE (fails (esig));  // k must be below the number of points
+  EXPECT_TRUE (fails (esig)); // k must be below the number of points
   esig.setKSearch (0);
   EXPECT_TRUE (fails (esig));
   esig.setKSearch (99);
-  EXPECT_TRUE (esig.compute (graph));  // the largest valid k
+  EXPECT_TRUE (esig.compute (graph)); // the largest valid k
   esig.setMaxNormalAngle (-0.1f);
   EXPECT_FALSE (esig.compute (graph));
   esig.setMaxNormalAngle (1.f);

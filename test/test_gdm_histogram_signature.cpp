@@ -87,10 +87,7 @@ TEST (GDMHistograms, NormalisedGDMSumsToOne)
 TEST (GDMHistograms, HandMadeHistograms)
 {
   Eigen::MatrixXf gdm (4, 4);
-  gdm << 0.0f, 0.5f, 2.0f, 4.0f,
-         0.5f, 0.0f, 3.0f, 2.0f,
-         2.0f, 3.0f, 0.0f, 1.0f,
-         4.0f, 2.0f, 1.0f, 0.0f;
+  gdm << 0.0f, 0.5f, 2.0f, 4.0f, 0.5f, 0.0f, 3.0f, 2.0f, 2.0f, 3.0f, 0.0f, 1.0f, 4.0f, 2.0f, 1.0f, 0.0f;
   // 8 bins of width 0.5 over [0, 4]: 0.5 → bin 1, 1 → 2, 2 → 4, 3 → 6, and the maximum 4 → 7.
   const RowMajorMatrixXf h = computeGDMHistograms (gdm, 8);
   ASSERT_EQ (h.rows (), 4);
@@ -107,10 +104,7 @@ TEST (GDMHistograms, HandMadeHistograms)
 TEST (GDMHistograms, RangeSetsWhereTheBinsEnd)
 {
   Eigen::MatrixXf gdm (4, 4);
-  gdm << 0.0f, 0.5f, 2.0f, 4.0f,
-         0.5f, 0.0f, 3.0f, 2.0f,
-         2.0f, 3.0f, 0.0f, 1.0f,
-         4.0f, 2.0f, 1.0f, 0.0f;
+  gdm << 0.0f, 0.5f, 2.0f, 4.0f, 0.5f, 0.0f, 3.0f, 2.0f, 2.0f, 3.0f, 0.0f, 1.0f, 4.0f, 2.0f, 1.0f, 0.0f;
   // 8 bins of width 0.25 over [0, 2]: 0.5 → bin 2, 1 → 4, and 2, 3, 4 (at or beyond 2) → 7.
   const RowMajorMatrixXf h = computeGDMHistograms (gdm, 8, 2.f);
   const float third = 1.f / 3.f;
@@ -132,12 +126,10 @@ TEST (GDMHistograms, SurfaceDistanceHistogramsCountTheFiniteEntries)
 {
   const float inf = std::numeric_limits<float>::infinity ();
   RowMajorMatrixXf rows (2, 6);
-  rows << 0.f, 0.5f, 1.5f, 2.5f, 9.f, inf,
-          1.f, 1.f, 1.f, 1.f, inf, inf;
+  rows << 0.f, 0.5f, 1.5f, 2.5f, 9.f, inf, 1.f, 1.f, 1.f, 1.f, inf, inf;
   // 3 bins of width 1 over [0, 3]: 0, 0.5 → 0; 1.5, 1 → 1; 2.5 and 9 (beyond) → 2; inf is left out.
   RowMajorMatrixXf expected (2, 3);
-  expected << 0.4f, 0.2f, 0.4f,
-              0.f, 1.f, 0.f;
+  expected << 0.4f, 0.2f, 0.4f, 0.f, 1.f, 0.f;
   EXPECT_TRUE (computeSurfaceDistanceHistograms (rows, 3, 3.f).isApprox (expected, 1e-6f));
   // Local: 9 is left out instead, so the first row counts 4 entries.
   expected.row (0) << 0.5f, 0.25f, 0.25f;
@@ -145,7 +137,7 @@ TEST (GDMHistograms, SurfaceDistanceHistogramsCountTheFiniteEntries)
 
   EXPECT_EQ (computeSurfaceDistanceHistograms (rows, 0, 3.f).size (), 0);
   EXPECT_EQ (computeSurfaceDistanceHistograms (rows, 3, 0.f).size (), 0);
-  EXPECT_EQ (computeSurfaceDistanceHistograms (rows, 3, 0.5f, true).size (), 0);  // row 1: nothing below 0.5
+  EXPECT_EQ (computeSurfaceDistanceHistograms (rows, 3, 0.5f, true).size (), 0); // row 1: nothing below 0.5
   RowMajorMatrixXf bad = rows;
   bad (1, 0) = -1.f;
   EXPECT_EQ (computeSurfaceDistanceHistograms (bad, 3, 3.f).size (), 0);
@@ -209,7 +201,8 @@ TEST (GDMHistograms, SurfaceDistanceHistogramsEqualAPlainCountOnAnyThreadCount)
     RowMajorMatrixXf expected (rows.rows (), bins);
     for (Eigen::Index i = 0; i < rows.rows (); ++i)
     {
-      const auto histogram = plainHistogram (rows, i, bins, range, local ? range : std::numeric_limits<float>::infinity ());
+      const auto histogram =
+          plainHistogram (rows, i, bins, range, local ? range : std::numeric_limits<float>::infinity ());
       for (int b = 0; b < bins; ++b)
         expected (i, b) = histogram[b];
     }
@@ -252,18 +245,17 @@ TEST (GDMHistograms, CentralityClassesSplitTheDistanceBins)
 {
   const float inf = std::numeric_limits<float>::infinity ();
   RowMajorMatrixXf rows (2, 5);
-  rows << 0.f, 1.f, 3.f, 5.f, inf,
-          1.f, 0.f, 1.5f, 6.f, inf;
+  rows << 0.f, 1.f, 3.f, 5.f, inf, 1.f, 0.f, 1.5f, 6.f, inf;
   // Centralities (column means) 0.5, 0.5, 2.25, 5.5: the cut between 2 classes is the one of
   // rank 2, 2.25, so the first two points are class 0 and the others class 1; the last column
   // is unreachable. 2 distance bins over [0, 4]: below 2 → bin 0, else bin 1. Column b·2 + c.
   RowMajorMatrixXf expected (2, 4);
-  expected << 0.5f, 0.f, 0.f, 0.5f,
-              0.5f, 0.25f, 0.f, 0.25f;
+  expected << 0.5f, 0.f, 0.f, 0.5f, 0.5f, 0.25f, 0.f, 0.25f;
   EXPECT_TRUE (computeCentralityDistanceHistograms (rows, 2, 4.f, 2) == expected)
       << computeCentralityDistanceHistograms (rows, 2, 4.f, 2);
   // One class is the plain surface histogram.
-  EXPECT_TRUE (computeCentralityDistanceHistograms (rows, 2, 4.f, 1) == computeSurfaceDistanceHistograms (rows, 2, 4.f));
+  EXPECT_TRUE (computeCentralityDistanceHistograms (rows, 2, 4.f, 1) ==
+               computeSurfaceDistanceHistograms (rows, 2, 4.f));
   EXPECT_EQ (computeCentralityDistanceHistograms (rows, 2, 4.f, 0).size (), 0);
   EXPECT_EQ (computeCentralityDistanceHistograms (rows, 2, 0.f, 2).size (), 0);
   RowMajorMatrixXf bad = rows;
@@ -314,7 +306,7 @@ TEST (GDMHistogramSignature, OutputsNHistogramsOfBBinsSummingToOne)
   signature.setInputCloud (ellipsoid ());
   signature.setInputNormals (ellipsoid ());
   signature.setNumberOfReferencePoints (40);
-  signature.setHistogramSource (HistogramSource::REFERENCE_POINTS);  // the paper's method
+  signature.setHistogramSource (HistogramSource::REFERENCE_POINTS); // the paper's method
   signature.setHistogramRange (HistogramRange::MAXIMUM);
   signature.setMaxNormalAngle (kDefaultMaxNormalAngle);
   pcl::PointCloud<GDMHistogram<32>> output;
@@ -349,7 +341,7 @@ TEST (GDMHistogramSignature, FeatureAndPipelineGiveTheSameSignature)
     feature.setInputCloud (ellipsoid ());
     feature.setInputNormals (ellipsoid ());
     feature.setNumberOfReferencePoints (parameters.reference_points);
-    feature.setHistogramSource (HistogramSource::REFERENCE_POINTS);  // the paper's method
+    feature.setHistogramSource (HistogramSource::REFERENCE_POINTS); // the paper's method
     feature.setHistogramRange (HistogramRange::MAXIMUM);
     feature.setMaxNormalAngle (kDefaultMaxNormalAngle);
     feature.setSamplingMethod (method);
@@ -378,7 +370,7 @@ TEST (GDMHistogramSignature, SeparateNormalsGiveTheSameSignature)
   feature.setInputCloud (points);
   feature.setInputNormals (normals);
   feature.setNumberOfReferencePoints (smallSignature ().reference_points);
-  feature.setHistogramSource (HistogramSource::REFERENCE_POINTS);  // the paper's method
+  feature.setHistogramSource (HistogramSource::REFERENCE_POINTS); // the paper's method
   feature.setHistogramRange (HistogramRange::MAXIMUM);
   feature.setMaxNormalAngle (kDefaultMaxNormalAngle);
   pcl::PointCloud<GDMHistogram<16>> output;
@@ -456,7 +448,7 @@ TEST (GDMHistogramSignature, IndicesSelectTheShape)
   feature.setInputNormals (ellipsoid ());
   feature.setIndices (first_half);
   feature.setNumberOfReferencePoints (smallSignature ().reference_points);
-  feature.setHistogramSource (HistogramSource::REFERENCE_POINTS);  // the paper's method
+  feature.setHistogramSource (HistogramSource::REFERENCE_POINTS); // the paper's method
   feature.setHistogramRange (HistogramRange::MAXIMUM);
   feature.setMaxNormalAngle (kDefaultMaxNormalAngle);
   pcl::PointCloud<GDMHistogram<16>> output;
@@ -486,15 +478,15 @@ TEST (GDMHistogramSignature, ErrorsGiveAnEmptyOutput)
   }
   GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal> feature;
   feature.setInputCloud (ellipsoid ());
-  expectEmpty (feature);  // no normals
+  expectEmpty (feature); // no normals
   feature.setInputNormals (ellipsoid ());
   feature.setNumberOfReferencePoints (4001);
-  expectEmpty (feature);  // more reference points than points
+  expectEmpty (feature); // more reference points than points
   feature.setNumberOfReferencePoints (1);
-  expectEmpty (feature);  // one point has no histogram
+  expectEmpty (feature); // one point has no histogram
   feature.setNumberOfReferencePoints (8);
   feature.setRadiusSearch (0.1);
-  expectEmpty (feature);  // a global descriptor has no radius
+  expectEmpty (feature); // a global descriptor has no radius
   feature.setRadiusSearch (0.0);
   feature.setSearchSurface (sampleEllipsoid (4000, 22));
   expectEmpty (feature);
@@ -522,7 +514,7 @@ TEST (SignaturePipeline, ReportsErrorsInOneLine)
   parameters.reference_points = 1;
   EXPECT_NE (failure (ellipsoid (), parameters).find ("reference points"), std::string::npos);
   parameters.reference_points = 4000;
-  parameters.max_normal_angle = 0.f;  // no edge passes: every point is its own component
+  parameters.max_normal_angle = 0.f; // no edge passes: every point is its own component
   EXPECT_NE (failure (ellipsoid (), parameters).find ("largest connected part"), std::string::npos);
   parameters = smallSignature ();
   parameters.threads = -1;
@@ -532,7 +524,7 @@ TEST (SignaturePipeline, ReportsErrorsInOneLine)
 TEST (SignaturePipeline, RunTimeBinCountAndStageTimes)
 {
   SignatureParameters parameters = smallSignature ();
-  parameters.bins = 12;  // not a registered point type: the pipeline works at run time
+  parameters.bins = 12; // not a registered point type: the pipeline works at run time
   const SignatureResult result = signatureOf (ellipsoid (), parameters);
   EXPECT_EQ (result.signature.rows (), parameters.reference_points);
   EXPECT_EQ (result.signature.cols (), 12);
@@ -557,7 +549,7 @@ dissimilarity (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y)
 TEST (SignaturePipeline, CloudsUpToTheMaximumAreNotThinned)
 {
   SignatureParameters parameters = smallSignature ();
-  parameters.max_graph_points = 4000;  // the ellipsoid's size
+  parameters.max_graph_points = 4000; // the ellipsoid's size
   const SignatureResult at_maximum = signatureOf (ellipsoid (), parameters);
   parameters.max_graph_points = 0;
   const SignatureResult never = signatureOf (ellipsoid (), parameters);
@@ -597,7 +589,7 @@ TEST (SignaturePipeline, LargerCloudsAreThinnedBeforeTheGraph)
   feature.setInputCloud (ellipsoid ());
   feature.setInputNormals (ellipsoid ());
   feature.setNumberOfReferencePoints (parameters.reference_points);
-  feature.setHistogramSource (HistogramSource::REFERENCE_POINTS);  // the paper's method
+  feature.setHistogramSource (HistogramSource::REFERENCE_POINTS); // the paper's method
   feature.setHistogramRange (HistogramRange::MAXIMUM);
   feature.setMaxNormalAngle (kDefaultMaxNormalAngle);
   feature.setMaxGraphPoints (1500);
@@ -621,7 +613,8 @@ TEST (SignaturePipeline, ThinningChangesTheSignatureLessThanResampling)
   const double thinning_change = dissimilarity (full.signature, thinned.signature);
   const double resampling_change = dissimilarity (full.signature, resampled.signature);
   parameters.max_graph_points = 0;
-  const double sparse_change = dissimilarity (full.signature, signatureOf (sampleEllipsoid (4000, 33), parameters).signature);
+  const double sparse_change =
+      dissimilarity (full.signature, signatureOf (sampleEllipsoid (4000, 33), parameters).signature);
   std::cout << "δh to the full sample: thinned " << thinning_change << ", resampled " << resampling_change
             << ", resampled sparsely " << sparse_change << "\n";
   EXPECT_LT (thinning_change, resampling_change);
@@ -647,7 +640,7 @@ TEST (SignaturePipeline, ThinnedSignaturesAreTheSameForAnyThreadCount)
 TEST (SignaturePipeline, RejectsAGraphSmallerThanTheReferencePoints)
 {
   SignatureParameters parameters = smallSignature ();
-  parameters.max_graph_points = 47;  // N = 48
+  parameters.max_graph_points = 47; // N = 48
   SignatureResult result;
   std::string error;
   EXPECT_FALSE (computeSignature (ellipsoid (), parameters, result, error));
@@ -792,7 +785,7 @@ TEST (GDMHistogramSignature, DefaultsAreThePipelinesDefaults)
   feature.compute (output);
   SignatureParameters parameters;
   parameters.reference_points = 48;
-  parameters.local_bins = 0;  // the Feature's rows hold B bins alone
+  parameters.local_bins = 0; // the Feature's rows hold B bins alone
   parameters.centrality_classes = 0;
   parameters.spectrum_values = 0;
   EXPECT_TRUE (toSignatureMatrix (output) == signatureOf (ellipsoid (), parameters).signature);

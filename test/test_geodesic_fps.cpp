@@ -98,7 +98,8 @@ surfaceGraph ()
     for (auto &p : *cloud)
     {
       p.getVector3fMap () = p.getVector3fMap ().cwiseProduct (Eigen::Vector3f (1.f, 0.7f, 0.4f));
-      p.getNormalVector3fMap () = p.getNormalVector3fMap ().cwiseQuotient (Eigen::Vector3f (1.f, 0.7f, 0.4f)).normalized ();
+      p.getNormalVector3fMap () =
+          p.getNormalVector3fMap ().cwiseQuotient (Eigen::Vector3f (1.f, 0.7f, 0.4f)).normalized ();
     }
     const auto patch = sampled_surfaces::samplePlane (300, 4);
     for (auto &p : *patch)
@@ -149,7 +150,8 @@ naiveFarthestPointSampling (const GeodesicGraph &graph, int n)
   std::vector<GeodesicGraph::Index> labels;
   std::vector<std::size_t> sizes;
   graph.connectedComponents (labels, sizes);
-  const auto largest = static_cast<GeodesicGraph::Index> (std::max_element (sizes.begin (), sizes.end ()) - sizes.begin ());
+  const auto largest =
+      static_cast<GeodesicGraph::Index> (std::max_element (sizes.begin (), sizes.end ()) - sizes.begin ());
   std::vector<pcl::index_t> component;
   for (std::size_t v = 0; v < labels.size (); ++v)
     if (labels[v] == largest)
@@ -213,7 +215,7 @@ TEST (GeodesicFPS, StartsFromTheDiameterPair)
 TEST (GeodesicFPS, GDMIsTheGeodesicDistanceMatrix)
 {
   const Sample s = sample (gridGraph (), 30);
-  expectGridGDM (s);  // symmetric with a zero diagonal, as the closed form is
+  expectGridGDM (s); // symmetric with a zero diagonal, as the closed form is
   EXPECT_TRUE (distinct (s.references));
 }
 
@@ -243,7 +245,7 @@ TEST (GeodesicFPS, CoveringRadiusShrinksAsNGrows)
     EXPECT_LE (radius, previous) << "n = " << n;
     previous = radius;
   }
-  EXPECT_LE (previous, 6.f);  // 64 points spread over a 40×25 grid
+  EXPECT_LE (previous, 6.f); // 64 points spread over a 40×25 grid
 }
 
 TEST (GeodesicFPS, PointsAreSeparatedByAtLeastTheCoveringRadius)
@@ -280,8 +282,7 @@ zigZagCycle (GeodesicGraph::Index n)
   std::vector<GeodesicGraph::Edge> edges{{0, n - 1}};
   for (GeodesicGraph::Index v = 0; v + 1 < n; ++v)
     edges.emplace_back (v, v + 1);
-  return std::make_shared<GeodesicGraph> (
-      GeodesicGraph::fromEdges (n, edges, std::vector<float> (edges.size (), 1.f)));
+  return std::make_shared<GeodesicGraph> (GeodesicGraph::fromEdges (n, edges, std::vector<float> (edges.size (), 1.f)));
 }
 
 TEST (GeodesicFPS, TiesGoToTheLowestVertex)
@@ -330,8 +331,8 @@ TEST (GeodesicFPS, UniformSamplingIsUnbiased)
   std::vector<GeodesicGraph::Edge> edges;
   for (GeodesicGraph::Index v = 0; v + 1 < 50; ++v)
     edges.emplace_back (v, v + 1);
-  const auto path = std::make_shared<GeodesicGraph> (
-      GeodesicGraph::fromEdges (50, edges, std::vector<float> (edges.size (), 1.f)));
+  const auto path =
+      std::make_shared<GeodesicGraph> (GeodesicGraph::fromEdges (50, edges, std::vector<float> (edges.size (), 1.f)));
   std::vector<int> counts (50, 0);
   for (unsigned seed = 0; seed < 500; ++seed)
     for (const pcl::index_t v : sample (path, 10, SamplingMethod::UNIFORM, seed).references)
@@ -347,7 +348,7 @@ TEST (GeodesicFPS, MatchesFullRunFarthestPointSamplingOnAnESIG)
 {
   // Pruned field updates, batched rows and the renumbered component must change nothing:
   // the same points and the same GDM, bit for bit, as full Boost runs.
-  testing::internal::CaptureStderr ();  // the patch is dropped with a warning
+  testing::internal::CaptureStderr (); // the patch is dropped with a warning
   const Sample fast = sample (surfaceGraph (), 60);
   testing::internal::GetCapturedStderr ();
   const Sample naive = naiveFarthestPointSampling (*surfaceGraph (), 60);
@@ -362,7 +363,7 @@ TEST (GeodesicFPS, UniformGDMMatchesFullRuns)
   testing::internal::GetCapturedStderr ();
   EXPECT_TRUE (sameBits (s.gdm, gdmFromFullRuns (BoostDijkstraOracle (*surfaceGraph ()), s.references)));
   for (const pcl::index_t r : s.references)
-    EXPECT_LT (r, 5000);  // in the ellipsoid, the largest component
+    EXPECT_LT (r, 5000); // in the ellipsoid, the largest component
 }
 
 TEST (GeodesicFPS, FewPointsFollowTheRowOrderToo)
@@ -415,7 +416,7 @@ TEST (GeodesicFPS, GDMIsExactOnAGridForAnyThreadCount)
         for (int i = 0; i < points; ++i)
           for (int j = 0; j < points; ++j)
             wrong += gdm (i, j) != static_cast<float> (std::abs (r[i] % width - r[j] % width) +
-                                                        std::abs (r[i] / width - r[j] / width));
+                                                       std::abs (r[i] / width - r[j] / width));
         EXPECT_EQ (wrong, 0) << points << " points, " << threads << " threads, surface distances "
                              << with_surface_distances;
       }
@@ -476,10 +477,10 @@ TEST (GeodesicFPS, RejectsImpossibleRequests)
   const auto untouched = [&] { return references == std::vector<pcl::index_t>{42} && gdm (0, 0) == 42.f; };
 
   GeodesicFPS fps;
-  EXPECT_FALSE (fps.compute (references, gdm));  // no graph
+  EXPECT_FALSE (fps.compute (references, gdm)); // no graph
   fps.setInputGraph (std::make_shared<GeodesicGraph> ());
-  EXPECT_FALSE (fps.compute (references, gdm));  // empty graph
-  fps.setInputGraph (gridGraph (4, 4, 0, 10));    // largest component: 16 of 26 vertices
+  EXPECT_FALSE (fps.compute (references, gdm)); // empty graph
+  fps.setInputGraph (gridGraph (4, 4, 0, 10));  // largest component: 16 of 26 vertices
   fps.setNumberOfReferencePoints (17);
   EXPECT_FALSE (fps.compute (references, gdm));
   fps.setNumberOfReferencePoints (0);
@@ -521,7 +522,7 @@ TEST (GeodesicFPS, SurfaceDistancesAreFullRunsFromEachReferencePoint)
         for (Eigen::Index v = 0; v < surface.cols (); ++v)
           ASSERT_EQ (surface (i, v), expected[static_cast<std::size_t> (v)]) << "row " << i << ", vertex " << v;
       }
-      EXPECT_TRUE (std::isinf (surface (0, 5000)));  // the patch
+      EXPECT_TRUE (std::isinf (surface (0, 5000))); // the patch
     }
   testing::internal::GetCapturedStderr ();
 }

@@ -42,8 +42,8 @@ TEST (GeodesicGraph, DijkstraTakesTheShortestRoute)
   ASSERT_EQ (d.size (), 4u);
   EXPECT_EQ (d[0], 0.f);
   EXPECT_EQ (d[1], 1.f);
-  EXPECT_EQ (d[2], 2.f);   // 0-1-2 and 0-1-3-2 = 2.5
-  EXPECT_EQ (d[3], 1.5f);  // 0-1-3 beats 0-3 (5) and 0-1-2-3 (3)
+  EXPECT_EQ (d[2], 2.f);  // 0-1-2 and 0-1-3-2 = 2.5
+  EXPECT_EQ (d[3], 1.5f); // 0-1-3 beats 0-3 (5) and 0-1-2-3 (3)
 
   graph.singleSourceDistances (3, d);
   EXPECT_EQ (d[0], 1.5f);
@@ -96,7 +96,10 @@ TEST (GeodesicGraph, DijkstraMatchesBellmanFordOnARandomGraph)
   std::vector<GeodesicGraph::Edge> edges;
   std::vector<float> weights;
   std::uint32_t state = 12345u;
-  const auto next = [&state] { state = state * 1664525u + 1013904223u; return state >> 8; };
+  const auto next = [&state] {
+    state = state * 1664525u + 1013904223u;
+    return state >> 8;
+  };
   for (int e = 0; e < 200; ++e)
   {
     edges.emplace_back (next () % n, next () % n);

@@ -16,8 +16,8 @@
 using pcl::isomatch::GDMHistogram;
 using pcl::isomatch::HistogramCorrespondenceEstimation;
 using pcl::isomatch::matchSignatures;
-using pcl::isomatch::SignatureMatch;
 using pcl::isomatch::RowMajorMatrixXf;
+using pcl::isomatch::SignatureMatch;
 
 namespace
 {
@@ -154,8 +154,7 @@ protected:
   std::mt19937 rng_{static_cast<unsigned> (kBins)};
 };
 
-using RegisteredHistograms =
-    ::testing::Types<GDMHistogram<8>, GDMHistogram<16>, GDMHistogram<32>, GDMHistogram<64>>;
+using RegisteredHistograms = ::testing::Types<GDMHistogram<8>, GDMHistogram<16>, GDMHistogram<32>, GDMHistogram<64>>;
 TYPED_TEST_SUITE (HistogramCorrespondenceEstimationTest, RegisteredHistograms);
 
 TYPED_TEST (HistogramCorrespondenceEstimationTest, PermutedCopyMatchesBackWithZeroDissimilarity)

@@ -53,7 +53,8 @@ largestRelativeError (const LaplacianEigenpairs &eigenpairs, const std::vector<d
   EXPECT_NEAR (eigenpairs.values (0), 0.0, 1e-8 * expected.back ());
   double largest = 0.0;
   for (std::size_t k = 1; k < expected.size (); ++k)
-    largest = std::max (largest, std::abs (eigenpairs.values (static_cast<Eigen::Index> (k)) - expected[k]) / expected[k]);
+    largest =
+        std::max (largest, std::abs (eigenpairs.values (static_cast<Eigen::Index> (k)) - expected[k]) / expected[k]);
   return largest;
 }
 
@@ -140,7 +141,8 @@ TEST (LaplaceBeltrami, RigidMotionAndVertexOrderLeaveTheSpectrumUnchanged)
   const pcl::PolygonMesh mesh = icosphere (3);
   const Eigen::VectorXd reference = meshEigenpairs (mesh, 21).values;
 
-  const Eigen::Affine3f motion = Eigen::Translation3f (3.f, -1.f, 7.f) * Eigen::AngleAxisf (0.7f, Eigen::Vector3f (1.f, 2.f, 3.f).normalized ());
+  const Eigen::Affine3f motion =
+      Eigen::Translation3f (3.f, -1.f, 7.f) * Eigen::AngleAxisf (0.7f, Eigen::Vector3f (1.f, 2.f, 3.f).normalized ());
   const Eigen::VectorXd moved = meshEigenpairs (transformed (mesh, motion), 21).values;
 
   pcl::PointCloud<pcl::PointXYZ> vertices;
@@ -175,7 +177,8 @@ TEST (LaplaceBeltrami, ScalingDividesEigenvaluesBySquaredFactorAndLeavesScaleInv
   const pcl::PolygonMesh mesh = icosphere (3);
   const double s = 3.5;
   const LaplacianEigenpairs reference = meshEigenpairs (mesh, 31);
-  const LaplacianEigenpairs scaled = meshEigenpairs (transformed (mesh, Eigen::Affine3f (Eigen::Scaling (float (s)))), 31);
+  const LaplacianEigenpairs scaled =
+      meshEigenpairs (transformed (mesh, Eigen::Affine3f (Eigen::Scaling (float (s)))), 31);
   const Eigen::VectorXd raw = shapeDNA (reference, 30, false), raw_scaled = shapeDNA (scaled, 30, false);
   const Eigen::VectorXd invariant = shapeDNA (reference, 30, true), invariant_scaled = shapeDNA (scaled, 30, true);
   ASSERT_EQ (raw.size (), 30);
@@ -194,7 +197,8 @@ TEST (LaplaceBeltrami, DegenerateTrianglesAndNonManifoldEdgesGiveFiniteSpectraNe
   // Zero-area triangles: a repeated corner, and three collinear corners.
   mesh.polygons.push_back (mesh.polygons[0]);
   mesh.polygons.back ().vertices[2] = mesh.polygons.back ().vertices[1];
-  const int a = addVertex (mesh, {2.f, 0.f, 0.f}), b = addVertex (mesh, {3.f, 0.f, 0.f}), c = addVertex (mesh, {4.f, 0.f, 0.f});
+  const int a = addVertex (mesh, {2.f, 0.f, 0.f}), b = addVertex (mesh, {3.f, 0.f, 0.f}),
+            c = addVertex (mesh, {4.f, 0.f, 0.f});
   pcl::Vertices collinear;
   collinear.vertices = {static_cast<pcl::index_t> (a), static_cast<pcl::index_t> (b), static_cast<pcl::index_t> (c)};
   mesh.polygons.push_back (collinear);
@@ -227,7 +231,8 @@ TEST (LaplaceBeltrami, IsolatedVerticesAndSmallerPartsAreLeftOutAndCounted)
   const Eigen::VectorXd alone = meshEigenpairs (mesh, 11).values;
   addVertex (mesh, {5.f, 5.f, 5.f});
   // A second, smaller sphere beside the first.
-  const pcl::PolygonMesh small = transformed (icosphere (2), Eigen::Affine3f (Eigen::Translation3f (4.f, 0.f, 0.f) * Eigen::Scaling (0.5f)));
+  const pcl::PolygonMesh small =
+      transformed (icosphere (2), Eigen::Affine3f (Eigen::Translation3f (4.f, 0.f, 0.f) * Eigen::Scaling (0.5f)));
   pcl::PointCloud<pcl::PointXYZ> small_vertices;
   pcl::fromPCLPointCloud2 (small.cloud, small_vertices);
   const int offset = static_cast<int> (vertexCount (mesh));
@@ -320,16 +325,15 @@ TEST (LaplaceBeltrami, SlicedSolveFindsEveryEigenvalueADenseSolverFinds)
   const Eigen::MatrixXd stiffness (laplacian.stiffness);
   const Eigen::VectorXd inverse_root_mass = laplacian.mass.cwiseSqrt ().cwiseInverse ();
   const Eigen::MatrixXd standard = inverse_root_mass.asDiagonal () * stiffness * inverse_root_mass.asDiagonal ();
-  const Eigen::VectorXd dense = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> (standard, Eigen::EigenvaluesOnly)
-                                    .eigenvalues ()
-                                    .head (count);
+  const Eigen::VectorXd dense =
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> (standard, Eigen::EigenvaluesOnly).eigenvalues ().head (count);
   int doubles = 0;
   for (int k = 0; k < count; ++k)
   {
     EXPECT_NEAR (eigenpairs.values (k), dense (k), 1e-8 * std::max (1.0, dense (k))) << k;
     doubles += k > 0 && std::abs (dense (k) - dense (k - 1)) < 1e-3 * dense (k) ? 1 : 0;
   }
-  EXPECT_GE (doubles, 8);  // pairs closer than 0.1 %: the case this test is about
+  EXPECT_GE (doubles, 8); // pairs closer than 0.1 %: the case this test is about
   const Eigen::MatrixXd gram = eigenpairs.vectors.transpose () * laplacian.mass.asDiagonal () * eigenpairs.vectors;
   EXPECT_LT ((gram - Eigen::MatrixXd::Identity (count, count)).cwiseAbs ().maxCoeff (), 1e-8);
 }

@@ -38,8 +38,7 @@ TEST (LinearAssignment, EqualsBruteForceOnSmallMatrices)
 {
   std::mt19937 rng (2016);
   const std::vector<std::pair<const char *, std::function<float (std::mt19937 &)>>> kinds = {
-      {"uniform", uniformUnit}, {"few levels", fewLevels}, {"integers", integerUpTo1000},
-      {"wide range", wideRange}};
+      {"uniform", uniformUnit}, {"few levels", fewLevels}, {"integers", integerUpTo1000}, {"wide range", wideRange}};
   for (int n = 1; n <= 8; ++n)
     for (const auto &kind : kinds)
     {
@@ -93,8 +92,7 @@ TEST (LinearAssignment, EqualsBruteForceOnStructuredMatrices)
 TEST (LinearAssignment, FindsANonFiniteCostAnywhere)
 {
   // The finiteness check is vectorised: a bad value in any block or in the tail is found.
-  const float bad_values[] = {std::numeric_limits<float>::quiet_NaN (),
-                              std::numeric_limits<float>::infinity (),
+  const float bad_values[] = {std::numeric_limits<float>::quiet_NaN (), std::numeric_limits<float>::infinity (),
                               -std::numeric_limits<float>::infinity ()};
   std::mt19937 rng (17);
   for (const int n : {1, 3, 5, 9})
@@ -106,15 +104,13 @@ TEST (LinearAssignment, FindsANonFiniteCostAnywhere)
       double total = 0.;
       std::string error;
       EXPECT_FALSE (solveLinearAssignment (cost, assignment, total, error));
-      const std::string where =
-          "(" + std::to_string (position / n) + ", " + std::to_string (position % n) + ")";
+      const std::string where = "(" + std::to_string (position / n) + ", " + std::to_string (position % n) + ")";
       EXPECT_NE (error.find (where), std::string::npos) << error;
     }
 }
 
 class LinearAssignmentKernels : public EveryInstructionSet
-{
-};
+{};
 PCL_ISOMATCH_ON_EVERY_INSTRUCTION_SET (LinearAssignmentKernels);
 
 TEST_P (LinearAssignmentKernels, EqualScalarLoops)
@@ -145,8 +141,7 @@ TEST_P (LinearAssignmentKernels, EqualScalarLoops)
     }
 
     const auto cheapestTwoOf = [&price, n] (const std::vector<float> &values) {
-      CheapestTwo best{std::numeric_limits<float>::infinity (),
-                       std::numeric_limits<float>::infinity (), -1};
+      CheapestTwo best{std::numeric_limits<float>::infinity (), std::numeric_limits<float>::infinity (), -1};
       for (int j = 0; j < n; ++j)
       {
         const float h = values[j] - price[j];
@@ -168,15 +163,13 @@ TEST_P (LinearAssignmentKernels, EqualScalarLoops)
     ASSERT_EQ (two.column, expected.column) << where;
     CheapestTwo pair[2];
     kernels.cheapest_two_of_pair (other_row.data (), row.data (), price.data (), n, pair);
-    for (const auto &[found, wanted] :
-         {std::pair (pair[0], other_expected), std::pair (pair[1], expected)})
+    for (const auto &[found, wanted] : {std::pair (pair[0], other_expected), std::pair (pair[1], expected)})
     {
       ASSERT_EQ (found.first, wanted.first) << where;
       ASSERT_EQ (found.second, wanted.second) << where;
       ASSERT_EQ (found.column, wanted.column) << where;
     }
-    ASSERT_EQ (kernels.smallest_reduced_cost (row.data (), potential.data (), n), smallest)
-        << where;
+    ASSERT_EQ (kernels.smallest_reduced_cost (row.data (), potential.data (), n), smallest) << where;
 
     const double offset = 0.125 * static_cast<double> (rng () % 3);
     std::vector<double> expected_open = open;
@@ -197,9 +190,8 @@ TEST_P (LinearAssignmentKernels, EqualScalarLoops)
         nearest_order = order[j];
       }
     }
-    const Nearest found =
-        kernels.relax_and_find_nearest (row.data (), potential.data (), offset, 42, order.data (),
-                                        open.data (), predecessor.data (), n);
+    const Nearest found = kernels.relax_and_find_nearest (row.data (), potential.data (), offset, 42, order.data (),
+                                                          open.data (), predecessor.data (), n);
     ASSERT_EQ (found.distance, nearest) << where;
     if (nearest < inf)
     {
@@ -215,17 +207,16 @@ TEST (LinearAssignment, RejectsEmptyNonSquareAndNonFiniteMatrices)
   const float nan = std::numeric_limits<float>::quiet_NaN ();
   const float inf = std::numeric_limits<float>::infinity ();
   RowMajorMatrixXf with_nan = RowMajorMatrixXf::Ones (4, 4), with_inf = RowMajorMatrixXf::Ones (4, 4),
-             with_minus_inf = RowMajorMatrixXf::Ones (4, 4);
+                   with_minus_inf = RowMajorMatrixXf::Ones (4, 4);
   with_nan (2, 1) = nan;
   with_inf (0, 3) = inf;
   with_minus_inf (3, 0) = -inf;
-  const std::vector<std::pair<RowMajorMatrixXf, std::string>> bad = {
-      {RowMajorMatrixXf (0, 0), "empty"},
-      {RowMajorMatrixXf::Ones (3, 4), "3×4"},
-      {RowMajorMatrixXf::Ones (4, 3), "square"},
-      {with_nan, "(2, 1)"},
-      {with_inf, "(0, 3)"},
-      {with_minus_inf, "(3, 0)"}};
+  const std::vector<std::pair<RowMajorMatrixXf, std::string>> bad = {{RowMajorMatrixXf (0, 0), "empty"},
+                                                                     {RowMajorMatrixXf::Ones (3, 4), "3×4"},
+                                                                     {RowMajorMatrixXf::Ones (4, 3), "square"},
+                                                                     {with_nan, "(2, 1)"},
+                                                                     {with_inf, "(0, 3)"},
+                                                                     {with_minus_inf, "(3, 0)"}};
   for (const auto &test : bad)
   {
     std::vector<int> assignment = {7, 7};

@@ -48,8 +48,7 @@ lemonAssignment (const RowMajorMatrixXf &cost)
   std::vector<int> row_to_column (static_cast<std::size_t> (n), -1);
   for (lemon::SmartDigraph::ArcIt arc (graph); arc != lemon::INVALID; ++arc)
     if (simplex.flow (arc) > 0)
-      row_to_column[static_cast<std::size_t> (graph.id (graph.source (arc)))] =
-          graph.id (graph.target (arc)) - n;
+      row_to_column[static_cast<std::size_t> (graph.id (graph.source (arc)))] = graph.id (graph.target (arc)) - n;
   return row_to_column;
 }
 
@@ -74,14 +73,15 @@ TEST (LinearAssignment, EqualsNetworkSimplexOnSignatureLikeChiSquareCosts)
 {
   // Pairs of similar shapes (the hard case: many near-ties) and of different ones.
   std::mt19937 rng (4);
-  const std::vector<std::pair<Eigen::Vector2f, Eigen::Vector2f>> shapes = {
-      {{1.f, 1.f}, {1.f, 1.f}}, {{0.5f, 0.3f}, {0.5f, 0.3f}}, {{0.8f, 0.2f}, {0.7f, 0.25f}},
-      {{1.f, 1.f}, {0.4f, 0.1f}}, {{0.6f, 0.6f}, {0.3f, 0.2f}}};
+  const std::vector<std::pair<Eigen::Vector2f, Eigen::Vector2f>> shapes = {{{1.f, 1.f}, {1.f, 1.f}},
+                                                                           {{0.5f, 0.3f}, {0.5f, 0.3f}},
+                                                                           {{0.8f, 0.2f}, {0.7f, 0.25f}},
+                                                                           {{1.f, 1.f}, {0.4f, 0.1f}},
+                                                                           {{0.6f, 0.6f}, {0.3f, 0.2f}}};
   for (const auto &[first, second] : shapes)
   {
     const RowMajorMatrixXf cost = pcl::isomatch::chiSquareCostMatrix (
-        ellipsoidSignature (256, first[0], first[1], rng),
-        ellipsoidSignature (256, second[0], second[1], rng));
+        ellipsoidSignature (256, first[0], first[1], rng), ellipsoidSignature (256, second[0], second[1], rng));
     std::vector<int> assignment;
     const double total = solveAndCheck (cost, assignment);
     const std::vector<int> oracle = lemonAssignment<double> (cost);
@@ -188,4 +188,3 @@ TEST (LinearAssignment, ReusesItsWorkspaceAcrossSizesAndThreads)
     for (std::size_t k = 0; k < thread_totals.size (); ++k)
       EXPECT_EQ (thread_totals[k], expected[k % expected.size ()]);
 }
-

@@ -2,8 +2,8 @@
 
 #include "temporary_folder.h"
 
-#include <pcl/conversions.h>
 #include <pcl/console/print.h>
+#include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
 
@@ -31,8 +31,8 @@ protected:
   void
   SetUp () override
   {
-    folder_ = pcl::isomatch::test::temporaryFolder (
-        std::string ("mesh_io_") + ::testing::UnitTest::GetInstance ()->current_test_info ()->name ());
+    folder_ = pcl::isomatch::test::temporaryFolder (std::string ("mesh_io_") +
+                                                    ::testing::UnitTest::GetInstance ()->current_test_info ()->name ());
   }
 
   void
@@ -110,8 +110,7 @@ TEST_F (MeshIO, OffVariantsReadAlike)
   {
     pcl::PolygonMesh mesh;
     std::string error;
-    ASSERT_TRUE (loadMesh (file (variant.first, variant.second), mesh, error))
-        << variant.first << ": " << error;
+    ASSERT_TRUE (loadMesh (file (variant.first, variant.second), mesh, error)) << variant.first << ": " << error;
     EXPECT_EQ (trianglesOf (mesh), kSquareTriangles) << variant.first;
     const auto vertices = verticesOf (mesh);
     ASSERT_EQ (vertices.size (), 5u) << variant.first;
@@ -139,7 +138,7 @@ TEST_F (MeshIO, BinaryPlyWrittenByPclReadsBack)
     vertices.push_back (pcl::PointXYZ (0.25f * i, std::sin (0.5f * i), -1.5f + i));
   pcl::PolygonMesh written;
   pcl::toPCLPointCloud2 (vertices, written.cloud);
-  for (const auto &t : Triangles {{0, 1, 2}, {2, 3, 4}, {5, 4, 3}, {0, 2, 5}})
+  for (const auto &t : Triangles{{0, 1, 2}, {2, 3, 4}, {5, 4, 3}, {0, 2, 5}})
   {
     pcl::Vertices face;
     face.vertices.assign (t.begin (), t.end ());
@@ -166,7 +165,7 @@ TEST_F (MeshIO, PlyWithDoubleCoordinatesIsAccepted)
   pcl::PolygonMesh mesh;
   std::string error;
   EXPECT_TRUE (loadMesh (file ("double.ply", ply), mesh, error)) << error;
-  EXPECT_EQ (trianglesOf (mesh), (Triangles {{0, 1, 2}}));
+  EXPECT_EQ (trianglesOf (mesh), (Triangles{{0, 1, 2}}));
 }
 
 // PCL 1.13's OBJReader corrupts memory on this file (more vn than v, tab-separated v lines).
@@ -193,7 +192,7 @@ TEST_F (MeshIO, ZeroAreaFacesAndUnusedVerticesAreKept)
   pcl::PolygonMesh mesh;
   std::string error;
   ASSERT_TRUE (loadMesh (file ("sliver.off", off), mesh, error)) << error;
-  EXPECT_EQ (trianglesOf (mesh), (Triangles {{0, 1, 2}, {0, 1, 3}}));
+  EXPECT_EQ (trianglesOf (mesh), (Triangles{{0, 1, 2}, {0, 1, 3}}));
   EXPECT_EQ (verticesOf (mesh).size (), 5u);
 }
 
@@ -220,9 +219,10 @@ TEST_F (MeshIO, EveryBadFileGivesOneLineNamingIt)
       {"binary_off.off", "OFF BINARY\n", "binary OFF"},
       {"bad_counts.off", "OFF\nthree one zero\n", "counts"},
       {"huge_counts.off", "OFF\n1000000000 1 0\n0 0 0\n", "truncated or corrupt"},
-      {"huge_counts.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\n"
-                          "property float x\nproperty float y\nproperty float z\nelement face 1\n"
-                          "property list uchar int vertex_indices\nend_header\n0000",
+      {"huge_counts.ply",
+       "ply\nformat binary_little_endian 1.0\nelement vertex 2000000000\n"
+       "property float x\nproperty float y\nproperty float z\nelement face 1\n"
+       "property list uchar int vertex_indices\nend_header\n0000",
        "truncated or corrupt"},
       {"no_end_header.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n", "never ends"},
       {"truncated_vertices.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n", "truncated"},
@@ -233,8 +233,10 @@ TEST_F (MeshIO, EveryBadFileGivesOneLineNamingIt)
       {"bad_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 x 3\n", "not a vertex reference"},
       {"no_faces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", "no faces"},
       {"no_faces.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", "no faces"},
-      {"no_faces.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                       "property float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n", "no faces"},
+      {"no_faces.ply",
+       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+       "property float z\nend_header\n0 0 0\n1 0 0\n0 1 0\n",
+       "no faces"},
       {"two_corners.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "at least 3"},
       {"two_corners.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n", "at least 3"},
       {"out_of_range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n", "numbered 0 to 2"},
@@ -349,8 +351,7 @@ someSurfels ()
 }
 
 void
-expectSameSurfels (const pcl::PointCloud<pcl::PointNormal> &a,
-                   const pcl::PointCloud<pcl::PointNormal> &b)
+expectSameSurfels (const pcl::PointCloud<pcl::PointNormal> &a, const pcl::PointCloud<pcl::PointNormal> &b)
 {
   ASSERT_EQ (a.size (), b.size ());
   for (std::size_t i = 0; i < a.size (); ++i)

@@ -100,8 +100,9 @@ TEST (PipelineInputIssues, FewerDistinctPointsThanNAreRefused)
   for (int copy = 0; copy < 40; ++copy)
     for (const auto &p : *ten)
       cloud->push_back (p);
-  expectRefusedOnce (cloud, smallSignature (), "only 10 distinct points with finite coordinates and normals "
-                                               "(of 400), fewer than the 16 reference points");
+  expectRefusedOnce (cloud, smallSignature (),
+                     "only 10 distinct points with finite coordinates and normals "
+                     "(of 400), fewer than the 16 reference points");
   pcl::isomatch::SignatureParameters few = smallSignature ();
   few.reference_points = 4;
   few.spectrum_values = 4;
@@ -195,8 +196,8 @@ TEST (PipelineInputIssues, ExtremeScalesGiveTheSameSignatureOrAnError)
   for (const int exponent : {-40, 40})
   {
     pcl::isomatch::SignatureResult result;
-    ASSERT_TRUE (pcl::isomatch::computeSignature (scaled (std::ldexp (1.f, exponent)), smallSignature (), result,
-                                                  error))
+    ASSERT_TRUE (
+        pcl::isomatch::computeSignature (scaled (std::ldexp (1.f, exponent)), smallSignature (), result, error))
         << error;
     expectSameSignature (result, expected);
   }

@@ -45,8 +45,9 @@ bruteForceThinning (const Cloud &cloud, const pcl::Indices &candidates, float ra
 {
   std::vector<std::tuple<std::uint64_t, std::size_t, pcl::index_t>> order;
   for (std::size_t position = 0; position < candidates.size (); ++position)
-    order.emplace_back (PoissonDiskThinning<pcl::PointNormal>::coordinateHash (cloud[candidates[position]].getVector3fMap ()),
-                        position, candidates[position]);
+    order.emplace_back (
+        PoissonDiskThinning<pcl::PointNormal>::coordinateHash (cloud[candidates[position]].getVector3fMap ()), position,
+        candidates[position]);
   std::sort (order.begin (), order.end ());
   std::vector<std::pair<std::size_t, pcl::index_t>> kept_positions;
   pcl::Indices kept;
@@ -142,7 +143,7 @@ TEST (PoissonDiskThinning, SmallCloudsAreKeptWhole)
 {
   Cloud::Ptr cloud = samplePlane (100, 1);
   (*cloud)[7].x = std::numeric_limits<float>::quiet_NaN ();
-  const Thinned t = thin (cloud, 99);  // 99 finite points: none need to go
+  const Thinned t = thin (cloud, 99); // 99 finite points: none need to go
   pcl::Indices expected = allIndices (*cloud);
   expected.erase (expected.begin () + 7);
   EXPECT_EQ (t.kept, expected);

@@ -142,7 +142,7 @@ TEST (ShortestPathSearch, LoweringPrunesTheSearch)
 
 TEST (ShortestPathSearch, DistancesToTargetsMatchFullRuns)
 {
-  const GeodesicGraph graph = randomGraph (3000, 3600, 9);  // sparse: some targets unreachable
+  const GeodesicGraph graph = randomGraph (3000, 3600, 9); // sparse: some targets unreachable
   const BoostDijkstraOracle oracle (graph);
   ShortestPathSearch search (graph);
   std::mt19937 generator (4);
@@ -154,7 +154,7 @@ TEST (ShortestPathSearch, DistancesToTargetsMatchFullRuns)
     std::vector<Index> targets;
     for (int t = 0; t < 1 + trial * 3; ++t)
       targets.push_back (generator () % 3000);
-    targets.push_back (targets.front ());  // a repeat
+    targets.push_back (targets.front ()); // a repeat
     targets.push_back (source);
     ASSERT_TRUE (search.distancesTo (source, targets, distances));
     const std::vector<float> full = oracle.distancesFrom (source);
@@ -215,8 +215,7 @@ TEST (ShortestPathSearch, EmptyGraph)
 }
 
 class BatchedShortestPathSweep : public EveryInstructionSet
-{
-};
+{};
 PCL_ISOMATCH_ON_EVERY_INSTRUCTION_SET (BatchedShortestPathSweep);
 
 TEST_P (BatchedShortestPathSweep, EveryLaneMatchesBoost)
@@ -248,8 +247,7 @@ TEST_P (BatchedShortestPathSweep, EveryLaneMatchesBoost)
         const std::vector<float> expected = static_cast<std::size_t> (lane) < count
                                                 ? oracle.distancesFrom (sources[lane])
                                                 : std::vector<float> (vertices, kInf);
-        EXPECT_TRUE (sameBits (distances, expected)) << vertices << " vertices, " << count << " sources, lane "
-                                                     << lane;
+        EXPECT_TRUE (sameBits (distances, expected)) << vertices << " vertices, " << count << " sources, lane " << lane;
       }
     }
   }

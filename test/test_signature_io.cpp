@@ -131,9 +131,19 @@ TEST (AtomicFile, FailedWriteLeavesTheOldFileAndNoTemporary)
   const std::string path = (folder / "out.txt").string ();
   std::string error;
   ASSERT_TRUE (pcl::isomatch::writeFileAtomically (
-      path, [] (const std::string &t) { std::ofstream (t) << "good"; return true; }, error));
+      path,
+      [] (const std::string &t) {
+        std::ofstream (t) << "good";
+        return true;
+      },
+      error));
   EXPECT_FALSE (pcl::isomatch::writeFileAtomically (
-      path, [] (const std::string &t) { std::ofstream (t) << "half"; return false; }, error));
+      path,
+      [] (const std::string &t) {
+        std::ofstream (t) << "half";
+        return false;
+      },
+      error));
   std::ifstream in (path);
   std::string content;
   in >> content;
@@ -146,7 +156,10 @@ TEST (AtomicFile, MissingFolderOrDirectoryTargetIsAClearError)
   const fs::path folder = scratchFolder ("atomic_errors");
   std::string error;
   bool called = false;
-  const auto writer = [&called] (const std::string &) { called = true; return true; };
+  const auto writer = [&called] (const std::string &) {
+    called = true;
+    return true;
+  };
   EXPECT_FALSE (pcl::isomatch::writeFileAtomically ((folder / "no" / "such" / "x.pcd").string (), writer, error));
   EXPECT_NE (error.find ("does not exist"), std::string::npos) << error;
   EXPECT_FALSE (pcl::isomatch::writeFileAtomically (folder.string (), writer, error));
@@ -165,9 +178,9 @@ TEST (AtomicFile, StaleTemporariesOfDeadProcessesAreRemoved)
   ASSERT_EQ (::waitpid (child, nullptr, 0), child);
   const std::string dead = std::to_string (child), alive = std::to_string (::getpid ());
   const std::vector<std::string> removed = {"a.pcd.tmp." + dead + ".12", "metrics.csv.tmp." + dead + ".0"};
-  const std::vector<std::string> kept = {"a.pcd",          "b.pcd.tmp." + alive + ".5", "c.tmp.x.5",
-                                         "d.tmp." + dead,  "e.tmp." + dead + ".5.6",    "f.tmp.1x.5",
-                                         "tmp." + dead + ".1"};
+  const std::vector<std::string> kept = {
+      "a.pcd",      "b.pcd.tmp." + alive + ".5", "c.tmp.x.5", "d.tmp." + dead, "e.tmp." + dead + ".5.6",
+      "f.tmp.1x.5", "tmp." + dead + ".1"};
   for (const auto &name : removed)
     std::ofstream (folder / name) << "x";
   for (const auto &name : kept)
@@ -187,7 +200,13 @@ TEST (AtomicFile, TemporaryIsNamedForRemoveStaleTemporaries)
   const std::string path = (folder / "out.txt").string ();
   std::string seen, error;
   ASSERT_TRUE (pcl::isomatch::writeFileAtomically (
-      path, [&seen] (const std::string &t) { seen = t; std::ofstream (t) << "x"; return true; }, error));
+      path,
+      [&seen] (const std::string &t) {
+        seen = t;
+        std::ofstream (t) << "x";
+        return true;
+      },
+      error));
   const std::string prefix = path + ".tmp." + std::to_string (::getpid ()) + ".";
   EXPECT_EQ (seen.compare (0, prefix.size (), prefix), 0) << seen;
   EXPECT_EQ (filesIn (folder), 1u);

@@ -88,7 +88,7 @@ TEST (SpectralFeatures, HeatKernelSignatureOfASphereIsItsClosedFormAtEveryChosen
   hks.setInputCloud (verticesOf (mesh, 3.f)); // any scale: the unit-area form
   hks.setInputPolygons (mesh.polygons);
   hks.setNumberOfEigenpairs (49); // l = 0 … 6, whole multiplets
-  auto indices = std::make_shared<pcl::Indices> (pcl::Indices {0, 17, 500, 2000});
+  auto indices = std::make_shared<pcl::Indices> (pcl::Indices{0, 17, 500, 2000});
   hks.setIndices (indices);
   Eigen::VectorXd times = Eigen::VectorXd::LinSpaced (8, std::log (1e-3), std::log (0.1)).array ().exp ();
   hks.setTimes (times);
@@ -98,14 +98,15 @@ TEST (SpectralFeatures, HeatKernelSignatureOfASphereIsItsClosedFormAtEveryChosen
   EXPECT_TRUE (output.is_dense);
   for (const auto &point : output)
     for (int t = 0; t < 8; ++t)
-      EXPECT_NEAR (point.histogram[t], sphereHeatKernelUnitArea (times (t), 6), 0.02 * sphereHeatKernelUnitArea (times (t), 6));
+      EXPECT_NEAR (point.histogram[t], sphereHeatKernelUnitArea (times (t), 6),
+                   0.02 * sphereHeatKernelUnitArea (times (t), 6));
 }
 
 TEST (SpectralFeatures, PointSignaturesShareEigenpairsAndMarkPointsLeftOut)
 {
   pcl::PointCloud<pcl::PointNormal>::Ptr cloud (new pcl::PointCloud<pcl::PointNormal> (fibonacciSphere (2000)));
   cloud->push_back ((*cloud)[5]); // a copy, left out of the operator
-  auto indices = std::make_shared<pcl::Indices> (pcl::Indices {3, 2000, 700});
+  auto indices = std::make_shared<pcl::Indices> (pcl::Indices{3, 2000, 700});
 
   WaveKernelSignatureEstimation<pcl::PointNormal, WaveKernelSignature<16>> wks;
   wks.setInputCloud (cloud);

@@ -28,9 +28,8 @@ protected:
   void
   SetUp () override
   {
-    folder_ = pcl::isomatch::test::temporaryFolder (
-        std::string ("surface_loading_") +
-        ::testing::UnitTest::GetInstance ()->current_test_info ()->name ());
+    folder_ = pcl::isomatch::test::temporaryFolder (std::string ("surface_loading_") +
+                                                    ::testing::UnitTest::GetInstance ()->current_test_info ()->name ());
     options_.samples = 500;
   }
 
@@ -177,11 +176,11 @@ TEST_F (SurfaceLoading, MissingNormalsAreEstimated)
 
 TEST_F (SurfaceLoading, DoubleCoordinatePlyCloudIsRead)
 {
-  const std::string ply = pcl::isomatch::test::writeFile (
-      path ("double.ply"), "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\n"
-                           "property double y\nproperty double z\nproperty double nx\n"
-                           "property double ny\nproperty double nz\nend_header\n"
-                           "0 0 5 0 0 1\n1 0 5 0 0 1\n1 1 5 0 0 1\n0 1 5 0 0 1\n");
+  const std::string ply = pcl::isomatch::test::writeFile (path ("double.ply"),
+                                                          "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\n"
+                                                          "property double y\nproperty double z\nproperty double nx\n"
+                                                          "property double ny\nproperty double nz\nend_header\n"
+                                                          "0 0 5 0 0 1\n1 0 5 0 0 1\n1 1 5 0 0 1\n0 1 5 0 0 1\n");
   Cloud loaded;
   std::string error;
   ASSERT_TRUE (loadSurface (ply, options_, loaded, error)) << error;
@@ -244,9 +243,9 @@ TEST_F (SurfaceLoading, BadInputsGiveOneLineNamingTheFile)
   pcl::isomatch::test::writeFile (path ("empty_cloud.pcd"),
                                   "VERSION .7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n"
                                   "WIDTH 0\nHEIGHT 1\nPOINTS 0\nDATA ascii\n");
-  pcl::isomatch::test::writeFile (
-      path ("no_xyz.ply"), "ply\nformat ascii 1.0\nelement vertex 1\nproperty float intensity\n"
-                           "end_header\n0.5\n");
+  pcl::isomatch::test::writeFile (path ("no_xyz.ply"),
+                                  "ply\nformat ascii 1.0\nelement vertex 1\nproperty float intensity\n"
+                                  "end_header\n0.5\n");
   struct Case
   {
     std::string file, expected;
@@ -257,16 +256,11 @@ TEST_F (SurfaceLoading, BadInputsGiveOneLineNamingTheFile)
   few_neighbours.normal_k = 2;
   negative_threads.threads = -1;
   const std::vector<Case> cases = {
-      {"missing.pcd", "no such file", {}},
-      {"cloud.xyz", "unknown extension", {}},
-      {"garbage.pcd", "not a readable PCD", {}},
-      {"garbage.ply", "not a PLY file", {}},
-      {"empty_cloud.pcd", "no point", {}},
-      {"no_xyz.ply", "no numeric x, y, z", {}},
-      {"flat.off", "total area is zero", {}},
-      {"square.off", "samples", no_samples},
-      {"square.off", "neighbours", few_neighbours},
-      {"square.off", "thread", negative_threads},
+      {"missing.pcd", "no such file", {}},          {"cloud.xyz", "unknown extension", {}},
+      {"garbage.pcd", "not a readable PCD", {}},    {"garbage.ply", "not a PLY file", {}},
+      {"empty_cloud.pcd", "no point", {}},          {"no_xyz.ply", "no numeric x, y, z", {}},
+      {"flat.off", "total area is zero", {}},       {"square.off", "samples", no_samples},
+      {"square.off", "neighbours", few_neighbours}, {"square.off", "thread", negative_threads},
   };
   for (const auto &c : cases)
   {

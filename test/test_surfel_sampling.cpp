@@ -83,8 +83,7 @@ chiSquare (const std::vector<double> &observed, const std::vector<double> &expec
 
 // A closed tetrahedron wound counter-clockwise seen from outside: three faces of area 1/2 and
 // one of area sqrt(3)/2.
-const std::vector<Eigen::Vector3f> kTetrahedron = {
-    {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+const std::vector<Eigen::Vector3f> kTetrahedron = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 const std::vector<std::vector<int>> kTetrahedronFaces = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
 
 TEST (SurfelSampling, PointsLieOnTrianglesWithTheirWoundUnitNormals)

@@ -50,7 +50,7 @@ TEST (UniformGrid, CellsPartitionThePoints)
   for (Index cell = 0; cell < grid.getNumberOfCells (); ++cell)
   {
     ASSERT_TRUE (std::is_sorted (grid.pointsBegin (cell), grid.pointsEnd (cell)));
-    ASSERT_NE (grid.pointsBegin (cell), grid.pointsEnd (cell));  // only non-empty cells
+    ASSERT_NE (grid.pointsBegin (cell), grid.pointsEnd (cell)); // only non-empty cells
     for (const Index *p = grid.pointsBegin (cell); p != grid.pointsEnd (cell); ++p)
     {
       ++seen[*p];
@@ -100,7 +100,7 @@ TEST (UniformGrid, CellsNearHoldEveryPointWithinTheRadius)
     {
       grid.cellsNear (points[i], radius, cells);
       const std::set<Index> near = pointsOfCells (grid, cells.data (), cells.data () + cells.size ());
-      EXPECT_EQ (std::set<Index> (cells.begin (), cells.end ()).size (), cells.size ());  // each once
+      EXPECT_EQ (std::set<Index> (cells.begin (), cells.end ()).size (), cells.size ()); // each once
       for (Index j = 0; j < points.size (); ++j)
         if ((points[i] - points[j]).norm () <= radius)
         {
@@ -126,7 +126,8 @@ TEST (UniformGrid, NearestSquaredDistancesMatchBruteForce)
     for (const std::size_t count : {1u, 2u, 7u, 40u})
       ASSERT_EQ (grid.nearestSquaredDistance (i, count, cells, nearest), all[count - 1]) << i << ", count " << count;
   }
-  EXPECT_EQ (grid.nearestSquaredDistance (0, points.size () + 1, cells, nearest), std::numeric_limits<float>::infinity ());
+  EXPECT_EQ (grid.nearestSquaredDistance (0, points.size () + 1, cells, nearest),
+             std::numeric_limits<float>::infinity ());
 }
 
 TEST (UniformGrid, RadiusSearchMatchesBruteForce)

@@ -55,7 +55,8 @@ parseInteger (int argc, char **argv, const char *option, Integer &value, std::st
                         static_cast<unsigned long long> (parsed) <=
                             static_cast<unsigned long long> (std::numeric_limits<Integer>::max ());
   if (end == text || *end != '\0' || errno == ERANGE || !in_range)
-    return malformed (option, text, std::numeric_limits<Integer>::is_signed ? "an integer" : "a non-negative integer", error);
+    return malformed (option, text, std::numeric_limits<Integer>::is_signed ? "an integer" : "a non-negative integer",
+                      error);
   value = static_cast<Integer> (parsed);
   return true;
 }
@@ -113,8 +114,7 @@ positionalArguments (int argc, char **argv, const std::vector<std::string> &valu
   for (int i = 1; i < argc; ++i)
   {
     const std::string word = argv[i];
-    const bool is_option = word.size () > 1 && word[0] == '-' &&
-                           !std::isdigit (static_cast<unsigned char> (word[1]));
+    const bool is_option = word.size () > 1 && word[0] == '-' && !std::isdigit (static_cast<unsigned char> (word[1]));
     if (!is_option)
       files.push_back (word);
     else if (std::find (valued_options.begin (), valued_options.end (), word) != valued_options.end ())

@@ -1,5 +1,5 @@
-#include "command_line.h"
 #include "signature_option_parsing.h"
+#include "command_line.h"
 
 #include <pcl/console/parse.h>
 #include <pcl/console/print.h>
@@ -34,16 +34,16 @@ methodName (SignatureMethod method)
 {
   switch (method)
   {
-    case SignatureMethod::SPECTRAL: return "spectral";
-    case SignatureMethod::SPECTRAL_SIZE: return "spectral_size";
-    case SignatureMethod::GDM: return "gdm";
+  case SignatureMethod::SPECTRAL: return "spectral";
+  case SignatureMethod::SPECTRAL_SIZE: return "spectral_size";
+  case SignatureMethod::GDM: return "gdm";
   }
   return "";
 }
 
 // The options that shape the GDM histograms alone, which the spectral signature has none of.
-const char *const kGDMOnlyOptions[] = {"-bins", "-sampling", "-variant", "-range", "-local_bins", "-centrality",
-                                       "-spectrum"};
+const char *const kGDMOnlyOptions[] = {"-bins",       "-sampling",   "-variant", "-range",
+                                       "-local_bins", "-centrality", "-spectrum"};
 
 } // namespace
 
@@ -55,7 +55,8 @@ printSignatureMethodHelp ()
   print_info ("  method:\n");
   print_info ("    -method X     = spectral: heat kernel rows of N reference points matched one to one, plus the\n");
   print_info ("                    shapes' spectra; scale-invariant, for collections in mixed units (default: ");
-  print_value ("%s", methodName (SignatureOptions ().method)); print_info (")\n");
+  print_value ("%s", methodName (SignatureOptions ().method));
+  print_info (")\n");
   print_info ("                    spectral_size: the same, also comparing the surface areas (one unit of length)\n");
   print_info ("                    gdm: the GDM histogram signature (-bins, -variant... below)\n");
   print_info ("                    paper: the paper's method exactly, i.e. gdm with -variant paper\n");
@@ -69,44 +70,59 @@ printSignatureOptionsHelp ()
   using pcl::console::print_value;
   print_info ("  surface (meshes are sampled, clouds without normals get estimated ones):\n");
   print_info ("    -samples X    = surfels sampled from a mesh (default: ");
-  print_value ("%zu", defaults.surface.samples); print_info (")\n");
+  print_value ("%zu", defaults.surface.samples);
+  print_info (")\n");
   print_info ("    -seed X       = seed of every random choice (default: ");
-  print_value ("%u", defaults.signature.seed); print_info (")\n");
+  print_value ("%u", defaults.signature.seed);
+  print_info (")\n");
   print_info ("    -normal_k X   = neighbours for normals of a cloud without them (default: ");
-  print_value ("%d", defaults.surface.normal_k); print_info (")\n");
+  print_value ("%d", defaults.surface.normal_k);
+  print_info (")\n");
   print_info ("  signature:\n");
   print_info ("    -n X          = number of reference points N (default: ");
-  print_value ("%d", defaults.spectral.reference.reference_points); print_info (" spectral, ");
-  print_value ("%d", defaults.signature.reference_points); print_info (" gdm)\n");
+  print_value ("%d", defaults.spectral.reference.reference_points);
+  print_info (" spectral, ");
+  print_value ("%d", defaults.signature.reference_points);
+  print_info (" gdm)\n");
   print_info ("  GDM signature only (-method gdm or paper):\n");
   print_info ("    -bins X       = histogram bins B per row (default: ");
-  print_value ("%d", defaults.signature.bins); print_info (")\n");
+  print_value ("%d", defaults.signature.bins);
+  print_info (")\n");
   print_info ("    -k X          = k-th neighbour radius of the eSIG spheres (default: ");
-  print_value ("%d", defaults.signature.k); print_info (")\n");
+  print_value ("%d", defaults.signature.k);
+  print_info (")\n");
   print_info ("    -angle X      = max angle between surfel normals of an eSIG edge, degrees (default: ");
   print_value ("%g", defaults.signature.max_normal_angle * kDegreesPerRadian);
-  print_info ("; -variant paper: "); print_value ("%g", paperSignatureParameters ().max_normal_angle * kDegreesPerRadian);
+  print_info ("; -variant paper: ");
+  print_value ("%g", paperSignatureParameters ().max_normal_angle * kDegreesPerRadian);
   print_info (")\n");
   print_info ("    -sampling X   = reference points by fps (geodesic farthest point) or us (uniform) (default: ");
-  print_value ("%s", samplingName (defaults.signature.sampling)); print_info (")\n");
+  print_value ("%s", samplingName (defaults.signature.sampling));
+  print_info (")\n");
   print_info ("    -variant X    = paper (histograms of the GDM rows, bins over [0, max]: the paper's method)\n");
   print_info ("                    or surface (histograms of the distances to every surface point, bins over\n");
   print_info ("                    [0, %g × mean distance]) (default: ", kMeanRangeFactor);
-  print_value ("%s", variantName (defaults.signature.histogram_source)); print_info (")\n");
+  print_value ("%s", variantName (defaults.signature.histogram_source));
+  print_info (")\n");
   print_info ("    -range X      = max or mean: overrides where the variant's bins end\n");
   print_info ("    -local_bins X = with -variant surface, append a histogram of X bins of the distances below\n");
   print_info ("                    %g × mean distance to each row (default: ", kLocalRangeFactor);
-  print_value ("%d", defaults.signature.local_bins); print_info (")\n");
+  print_value ("%d", defaults.signature.local_bins);
+  print_info (")\n");
   print_info ("    -centrality X = with -variant surface, split each distance bin into X classes of how central the\n");
   print_info ("                    points are (X > 1; default: ");
-  print_value ("%d", defaults.signature.centrality_classes); print_info (")\n");
+  print_value ("%d", defaults.signature.centrality_classes);
+  print_info (")\n");
   print_info ("    -spectrum X   = with -variant surface, append the GDM's X largest normalised eigenvalue\n");
   print_info ("                    magnitudes to every row (default: ");
-  print_value ("%d", defaults.signature.spectrum_values); print_info (")\n");
+  print_value ("%d", defaults.signature.spectrum_values);
+  print_info (")\n");
   print_info ("    -graph_points X = thin larger clouds to X points before the eSIG, 0 = never (default: ");
-  print_value ("%zu", defaults.signature.max_graph_points); print_info (")\n");
+  print_value ("%zu", defaults.signature.max_graph_points);
+  print_info (")\n");
   print_info ("    -threads X    = threads, 0 = all cores; results do not depend on it (default: ");
-  print_value ("%d", defaults.signature.threads); print_info (")\n");
+  print_value ("%d", defaults.signature.threads);
+  print_info (")\n");
   print_info ("  input that is not used as it is (each case warns; see the README, \"Bad input\"):\n");
   print_info ("    points with NaN or infinite coordinates, or a zero, NaN or infinite normal, are dropped;\n");
   print_info ("    a surface in several separate parts (e.g. two spheres) is described by its largest part,\n");
@@ -115,8 +131,7 @@ printSignatureOptionsHelp ()
 }
 
 bool
-parseSignatureOptions (int argc, char **argv, SignatureOptions &options, std::string &error,
-                       MethodOption method_option)
+parseSignatureOptions (int argc, char **argv, SignatureOptions &options, std::string &error, MethodOption method_option)
 {
   const auto out_of_range = [&error] (const std::string &option, const std::string &allowed) {
     error = "option " + option + " must be " + allowed + "; see -h";
@@ -124,7 +139,7 @@ parseSignatureOptions (int argc, char **argv, SignatureOptions &options, std::st
   };
   SurfaceLoadingOptions &surface = options.surface;
   SignatureParameters &signature = options.signature;
-  double angle_degrees = -1.0;  // absent: the variant decides
+  double angle_degrees = -1.0; // absent: the variant decides
   std::string sampling = samplingName (signature.sampling);
   std::string variant = variantName (signature.histogram_source);
   std::string range;
@@ -142,8 +157,7 @@ parseSignatureOptions (int argc, char **argv, SignatureOptions &options, std::st
       !parseOption (argc, argv, "-k", signature.k, error) ||
       !parseOption (argc, argv, "-angle", angle_degrees, error) ||
       !parseOption (argc, argv, "-sampling", sampling, error) ||
-      !parseOption (argc, argv, "-variant", variant, error) ||
-      !parseOption (argc, argv, "-range", range, error) ||
+      !parseOption (argc, argv, "-variant", variant, error) || !parseOption (argc, argv, "-range", range, error) ||
       !parseOption (argc, argv, "-graph_points", signature.max_graph_points, error) ||
       !parseOption (argc, argv, "-local_bins", local_bins, error) ||
       !parseOption (argc, argv, "-centrality", centrality, error) ||
@@ -233,9 +247,8 @@ parseSignatureOptions (int argc, char **argv, SignatureOptions &options, std::st
 std::vector<std::string>
 signatureOptionNames ()
 {
-  return {"-samples", "-seed", "-normal_k", "-n", "-bins", "-k", "-angle", "-sampling", "-variant", "-range",
-          "-graph_points", "-local_bins", "-centrality", "-spectrum",
-          "-threads"};
+  return {"-samples", "-seed",  "-normal_k",     "-n",          "-bins",       "-k",        "-angle",  "-sampling",
+          "-variant", "-range", "-graph_points", "-local_bins", "-centrality", "-spectrum", "-threads"};
 }
 
 std::string

@@ -20,8 +20,7 @@ namespace isomatch
   * \param[out] error one line saying what failed, set when false is returned
   */
 bool
-writeFileAtomically (const std::string &path,
-                     const std::function<bool (const std::string &temporary_path)> &write_to,
+writeFileAtomically (const std::string &path, const std::function<bool (const std::string &temporary_path)> &write_to,
                      std::string &error);
 
 /** \brief Write \a text as the whole content of \a path, atomically (writeFileAtomically).

@@ -81,112 +81,112 @@ constexpr float kDefaultFenceFactor = 1.5f;
 template <typename PointInT, typename PointNT>
 class ESIGEstimation : public pcl::PCLBase<PointInT>
 {
-  public:
-    using Ptr = shared_ptr<ESIGEstimation<PointInT, PointNT>>;
-    using ConstPtr = shared_ptr<const ESIGEstimation<PointInT, PointNT>>;
-    using PointCloudIn = pcl::PointCloud<PointInT>;
-    using PointCloudN = pcl::PointCloud<PointNT>;
-    using PointCloudNConstPtr = typename PointCloudN::ConstPtr;
-    using KdTree = pcl::search::Search<PointInT>;
-    using KdTreePtr = typename KdTree::Ptr;
+public:
+  using Ptr = shared_ptr<ESIGEstimation<PointInT, PointNT>>;
+  using ConstPtr = shared_ptr<const ESIGEstimation<PointInT, PointNT>>;
+  using PointCloudIn = pcl::PointCloud<PointInT>;
+  using PointCloudN = pcl::PointCloud<PointNT>;
+  using PointCloudNConstPtr = typename PointCloudN::ConstPtr;
+  using KdTree = pcl::search::Search<PointInT>;
+  using KdTreePtr = typename KdTree::Ptr;
 
-    ESIGEstimation () = default;
+  ESIGEstimation () = default;
 
-    /** \brief Give the normals, one per point of the input cloud (same cloud indices).
+  /** \brief Give the normals, one per point of the input cloud (same cloud indices).
       * \param[in] normals the surfel normals; need not be unit length nor consistently oriented
       */
-    void
-    setInputNormals (const PointCloudNConstPtr &normals)
-    {
-      normals_ = normals;
-    }
+  void
+  setInputNormals (const PointCloudNConstPtr &normals)
+  {
+    normals_ = normals;
+  }
 
-    /** \brief The normals given with setInputNormals (). */
-    PointCloudNConstPtr
-    getInputNormals () const
-    {
-      return normals_;
-    }
+  /** \brief The normals given with setInputNormals (). */
+  PointCloudNConstPtr
+  getInputNormals () const
+  {
+    return normals_;
+  }
 
-    /** \brief Give a search structure for the neighbour queries.
+  /** \brief Give a search structure for the neighbour queries.
       *
       * It is (re)built on the input cloud and indices unless it already searches exactly those.
       * Without one, the queries go to a UniformGrid of the points, which finds the same
       * neighbours and distances as a pcl::search::KdTree, bit for bit, in a fraction of the time.
       * \param[in] tree the search structure, or null for the grid
       */
-    void
-    setSearchMethod (const KdTreePtr &tree)
-    {
-      tree_ = tree;
-    }
+  void
+  setSearchMethod (const KdTreePtr &tree)
+  {
+    tree_ = tree;
+  }
 
-    /** \brief The search structure given, if any. */
-    KdTreePtr
-    getSearchMethod () const
-    {
-      return tree_;
-    }
+  /** \brief The search structure given, if any. */
+  KdTreePtr
+  getSearchMethod () const
+  {
+    return tree_;
+  }
 
-    /** \brief Set k: the sphere of influence of a point reaches its k-th nearest neighbour.
+  /** \brief Set k: the sphere of influence of a point reaches its k-th nearest neighbour.
       * \param[in] k at least 1 and below the number of points (default kDefaultESIGNeighbours)
       */
-    void
-    setKSearch (int k)
-    {
-      k_ = k;
-    }
+  void
+  setKSearch (int k)
+  {
+    k_ = k;
+  }
 
-    /** \brief The k of the spheres of influence. */
-    int
-    getKSearch () const
-    {
-      return k_;
-    }
+  /** \brief The k of the spheres of influence. */
+  int
+  getKSearch () const
+  {
+    return k_;
+  }
 
-    /** \brief Set the largest unsigned angle between the normals of two joined points.
+  /** \brief Set the largest unsigned angle between the normals of two joined points.
       * \param[in] radians from 0; π/2 or more disables the test (default kDefaultMaxNormalAngle)
       */
-    void
-    setMaxNormalAngle (float radians)
-    {
-      max_normal_angle_ = radians;
-    }
+  void
+  setMaxNormalAngle (float radians)
+  {
+    max_normal_angle_ = radians;
+  }
 
-    /** \brief The largest unsigned angle between the normals of two joined points, in radians. */
-    float
-    getMaxNormalAngle () const
-    {
-      return max_normal_angle_;
-    }
+  /** \brief The largest unsigned angle between the normals of two joined points, in radians. */
+  float
+  getMaxNormalAngle () const
+  {
+    return max_normal_angle_;
+  }
 
-    /** \brief Set the fence factor f: edges longer than Q3 + f·IQR of all edge lengths go.
+  /** \brief Set the fence factor f: edges longer than Q3 + f·IQR of all edge lengths go.
       * \param[in] factor from 0; +inf disables the pruning (default kDefaultFenceFactor)
       */
-    void
-    setFenceFactor (float factor)
-    {
-      fence_factor_ = factor;
-    }
+  void
+  setFenceFactor (float factor)
+  {
+    fence_factor_ = factor;
+  }
 
-    /** \brief The fence factor of the edge-length outlier test. */
-    float
-    getFenceFactor () const
-    {
-      return fence_factor_;
-    }
+  /** \brief The fence factor of the edge-length outlier test. */
+  float
+  getFenceFactor () const
+  {
+    return fence_factor_;
+  }
 
-    /** \brief Set the number of threads of the neighbour searches; the graph is the same for
+  /** \brief Set the number of threads of the neighbour searches; the graph is the same for
       * any number.
       * \param[in] nr_threads the number of threads, 0 for one per processor (default)
       */
-    void
-    setNumberOfThreads (unsigned int nr_threads = 0)
-    {
-      threads_ = resolveThreadCount (nr_threads);
-    }
+  void
+  setNumberOfThreads (unsigned int nr_threads = 0)
+  {
+    threads_ = resolveThreadCount (nr_threads);
+  }
 
-    /** \brief Build the eSIG of the input cloud (restricted to the indices, if any).
+  /** \brief Build the eSIG of the input cloud (restricted to the indices, if any).
       * \param[out] graph the eSIG, one vertex per point
       * \return false (after a PCL_ERROR, leaving \a graph untouched) when the input is empty,
       * the normals are missing or differ in number from the cloud, k is not in [1, number of
@@ -194,53 +194,53 @@ class ESIGEstimation : public pcl::PCLBase<PointInT>
       * [kSmallestSurfaceExtent, kLargestSurfaceExtent], or the normal angle or fence factor is
       * negative or NaN
       */
-    bool
-    compute (GeodesicGraph &graph);
+  bool
+  compute (GeodesicGraph &graph);
 
-  protected:
-    /** \brief The class name used in messages. */
-    const std::string &
-    getClassName () const
-    {
-      return class_name_;
-    }
+protected:
+  /** \brief The class name used in messages. */
+  const std::string &
+  getClassName () const
+  {
+    return class_name_;
+  }
 
-    using pcl::PCLBase<PointInT>::input_;
-    using pcl::PCLBase<PointInT>::indices_;
-    using pcl::PCLBase<PointInT>::fake_indices_;
+  using pcl::PCLBase<PointInT>::input_;
+  using pcl::PCLBase<PointInT>::indices_;
+  using pcl::PCLBase<PointInT>::fake_indices_;
 
-  private:
-    bool
-    checkParameters () const;
+private:
+  bool
+  checkParameters () const;
 
-    /** \brief Build the grid, or prepare the given search structure. */
-    void
-    prepareSearch (const std::vector<bool> &searchable);
+  /** \brief Build the grid, or prepare the given search structure. */
+  void
+  prepareSearch (const std::vector<bool> &searchable);
 
-    /** \brief Unit normals (zero where unusable) and finiteness per vertex, and the bounding box
+  /** \brief Unit normals (zero where unusable) and finiteness per vertex, and the bounding box
       * diagonal of the finite points; returns the number of finite points. */
-    std::size_t
-    prepareVertices (std::vector<Eigen::Vector3f> &unit_normal, std::vector<bool> &searchable, double &extent) const;
+  std::size_t
+  prepareVertices (std::vector<Eigen::Vector3f> &unit_normal, std::vector<bool> &searchable, double &extent) const;
 
-    /** \brief The radius of every vertex's sphere of influence (0 for unsearchable ones). */
-    std::vector<float>
-    computeSphereRadii (const std::vector<bool> &searchable) const;
+  /** \brief The radius of every vertex's sphere of influence (0 for unsearchable ones). */
+  std::vector<float>
+  computeSphereRadii (const std::vector<bool> &searchable) const;
 
-    /** \brief The pairs whose spheres intersect and whose normals agree, each once. */
-    std::vector<esig_detail::CandidateEdge>
-    findIntersectingSpheres (const std::vector<Eigen::Vector3f> &unit_normal, const std::vector<float> &radius) const;
+  /** \brief The pairs whose spheres intersect and whose normals agree, each once. */
+  std::vector<esig_detail::CandidateEdge>
+  findIntersectingSpheres (const std::vector<Eigen::Vector3f> &unit_normal, const std::vector<float> &radius) const;
 
-    PointCloudNConstPtr normals_;
-    KdTreePtr tree_;
-    /** The searchable vertices when no search structure is given, and their numbering there. */
-    UniformGrid grid_;
-    std::vector<UniformGrid::Index> point_of_vertex_;
-    std::vector<GeodesicGraph::Index> vertex_of_point_;
-    int k_ = kDefaultESIGNeighbours;
-    float max_normal_angle_ = kDefaultMaxNormalAngle;
-    float fence_factor_ = kDefaultFenceFactor;
-    unsigned int threads_ = resolveThreadCount (0);
-    std::string class_name_ = "ESIGEstimation";
+  PointCloudNConstPtr normals_;
+  KdTreePtr tree_;
+  /** The searchable vertices when no search structure is given, and their numbering there. */
+  UniformGrid grid_;
+  std::vector<UniformGrid::Index> point_of_vertex_;
+  std::vector<GeodesicGraph::Index> vertex_of_point_;
+  int k_ = kDefaultESIGNeighbours;
+  float max_normal_angle_ = kDefaultMaxNormalAngle;
+  float fence_factor_ = kDefaultFenceFactor;
+  unsigned int threads_ = resolveThreadCount (0);
+  std::string class_name_ = "ESIGEstimation";
 };
 } // namespace isomatch
 } // namespace pcl

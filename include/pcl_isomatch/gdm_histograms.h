@@ -64,8 +64,8 @@ computeGDMHistograms (const Eigen::MatrixXf &gdm, int bins, float range);
   * \return the N×B signature; an empty matrix (after a PCL_ERROR) on invalid input
   */
 RowMajorMatrixXf
-computeSurfaceDistanceHistograms (const RowMajorMatrixXf &surface_distances, int bins, float range,
-                                  bool local = false, unsigned int threads = 1);
+computeSurfaceDistanceHistograms (const RowMajorMatrixXf &surface_distances, int bins, float range, bool local = false,
+                                  unsigned int threads = 1);
 
 /** \brief computeSurfaceDistanceHistograms (surface_distances, bins, range) and
   * computeSurfaceDistanceHistograms (surface_distances, local_bins, local_range, true) side by

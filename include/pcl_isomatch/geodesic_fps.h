@@ -62,99 +62,99 @@ enum class SamplingMethod
   */
 class GeodesicFPS
 {
-  public:
-    /** \brief The sampling method type, also reachable as pcl::isomatch::SamplingMethod. */
-    using SamplingMethod = pcl::isomatch::SamplingMethod;
+public:
+  /** \brief The sampling method type, also reachable as pcl::isomatch::SamplingMethod. */
+  using SamplingMethod = pcl::isomatch::SamplingMethod;
 
-    /** \brief The default number of reference points, the paper's N. */
-    static constexpr int kDefaultReferencePoints = 256;
+  /** \brief The default number of reference points, the paper's N. */
+  static constexpr int kDefaultReferencePoints = 256;
 
-    GeodesicFPS () = default;
+  GeodesicFPS () = default;
 
-    /** \brief Give the graph to sample.
+  /** \brief Give the graph to sample.
       * \param[in] graph a geodesic graph, e.g. from ESIGEstimation
       */
-    void
-    setInputGraph (const GeodesicGraph::ConstPtr &graph)
-    {
-      graph_ = graph;
-    }
+  void
+  setInputGraph (const GeodesicGraph::ConstPtr &graph)
+  {
+    graph_ = graph;
+  }
 
-    /** \brief The graph given with setInputGraph (). */
-    GeodesicGraph::ConstPtr
-    getInputGraph () const
-    {
-      return graph_;
-    }
+  /** \brief The graph given with setInputGraph (). */
+  GeodesicGraph::ConstPtr
+  getInputGraph () const
+  {
+    return graph_;
+  }
 
-    /** \brief Set the number N of reference points.
+  /** \brief Set the number N of reference points.
       * \param[in] n at least 1 and at most the size of the largest component (default 256)
       */
-    void
-    setNumberOfReferencePoints (int n)
-    {
-      reference_points_ = n;
-    }
+  void
+  setNumberOfReferencePoints (int n)
+  {
+    reference_points_ = n;
+  }
 
-    /** \brief The number N of reference points. */
-    int
-    getNumberOfReferencePoints () const
-    {
-      return reference_points_;
-    }
+  /** \brief The number N of reference points. */
+  int
+  getNumberOfReferencePoints () const
+  {
+    return reference_points_;
+  }
 
-    /** \brief Choose farthest point or uniform sampling.
+  /** \brief Choose farthest point or uniform sampling.
       * \param[in] method the sampling method (default SamplingMethod::FARTHEST_POINT)
       */
-    void
-    setSamplingMethod (SamplingMethod method)
-    {
-      method_ = method;
-    }
+  void
+  setSamplingMethod (SamplingMethod method)
+  {
+    method_ = method;
+  }
 
-    /** \brief The sampling method. */
-    SamplingMethod
-    getSamplingMethod () const
-    {
-      return method_;
-    }
+  /** \brief The sampling method. */
+  SamplingMethod
+  getSamplingMethod () const
+  {
+    return method_;
+  }
 
-    /** \brief Set the seed of uniform sampling; farthest point sampling ignores it.
+  /** \brief Set the seed of uniform sampling; farthest point sampling ignores it.
       * \param[in] seed the seed of the std::mt19937 (default 0)
       */
-    void
-    setSeed (unsigned seed)
-    {
-      seed_ = seed;
-    }
+  void
+  setSeed (unsigned seed)
+  {
+    seed_ = seed;
+  }
 
-    /** \brief The seed of uniform sampling. */
-    unsigned
-    getSeed () const
-    {
-      return seed_;
-    }
+  /** \brief The seed of uniform sampling. */
+  unsigned
+  getSeed () const
+  {
+    return seed_;
+  }
 
-    /** \brief Set the number of threads of the GDM rows (the choice of farthest points is
+  /** \brief Set the number of threads of the GDM rows (the choice of farthest points is
       * sequential by nature); results do not depend on it.
       * \param[in] nr_threads the number of threads, 0 for one per processor (default)
       */
-    void
-    setNumberOfThreads (unsigned int nr_threads = 0)
-    {
-      threads_ = resolveThreadCount (nr_threads);
-    }
+  void
+  setNumberOfThreads (unsigned int nr_threads = 0)
+  {
+    threads_ = resolveThreadCount (nr_threads);
+  }
 
-    /** \brief Choose the reference points and compute their GDM.
+  /** \brief Choose the reference points and compute their GDM.
       * \param[out] reference_indices the N graph vertices, in the order of selection
       * \param[out] gdm the N×N geodesic distances between them
       * \return false (after a PCL_ERROR, outputs untouched) when no graph or an empty one is
       * given, N < 1, or N exceeds the number of vertices of the largest component
       */
-    bool
-    compute (std::vector<pcl::index_t> &reference_indices, Eigen::MatrixXf &gdm);
+  bool
+  compute (std::vector<pcl::index_t> &reference_indices, Eigen::MatrixXf &gdm);
 
-    /** \brief Choose the reference points, compute their GDM, and the distances from each of
+  /** \brief Choose the reference points, compute their GDM, and the distances from each of
       * them to every vertex of the graph.
       * \param[out] reference_indices the N graph vertices, in the order of selection
       * \param[out] gdm the N×N geodesic distances between them
@@ -163,52 +163,51 @@ class GeodesicFPS
       * largest component
       * \return false as compute () without surface distances, outputs untouched
       */
-    bool
-    compute (std::vector<pcl::index_t> &reference_indices, Eigen::MatrixXf &gdm, RowMajorMatrixXf &surface_distances);
+  bool
+  compute (std::vector<pcl::index_t> &reference_indices, Eigen::MatrixXf &gdm, RowMajorMatrixXf &surface_distances);
 
-    /** \brief The number of vertices outside the largest component in the last compute (). */
-    std::size_t
-    getNumberOfDroppedVertices () const
-    {
-      return dropped_vertices_;
-    }
+  /** \brief The number of vertices outside the largest component in the last compute (). */
+  std::size_t
+  getNumberOfDroppedVertices () const
+  {
+    return dropped_vertices_;
+  }
 
-  private:
-    using Index = GeodesicGraph::Index;
+private:
+  using Index = GeodesicGraph::Index;
 
-    /** \brief Choose the points (component numbers) and compute their GDM, both on
+  /** \brief Choose the points (component numbers) and compute their GDM, both on
       * \a component, numbered 0 … m − 1 in \a vertex_of order; \a chosen is sized N. When
       * \a surface_distances (N × input vertices) is given, fill its rows too. */
-    Eigen::MatrixXf
-    sampleWithGDM (const GeodesicGraph &component, const std::vector<Index> &vertex_of,
-                   std::vector<Index> &chosen, RowMajorMatrixXf *surface_distances) const;
+  Eigen::MatrixXf
+  sampleWithGDM (const GeodesicGraph &component, const std::vector<Index> &vertex_of, std::vector<Index> &chosen,
+                 RowMajorMatrixXf *surface_distances) const;
 
-    /** \brief The row order: points 0 and 1, then the others by decreasing max (d (0, ·),
+  /** \brief The row order: points 0 and 1, then the others by decreasing max (d (0, ·),
       * d (1, ·)) (ties: the lower point), from \a row_distances (i, t), the distance from point
       * i to point t. */
-    static std::vector<Index>
-    rowOrder (const RowMajorMatrixXf &row_distances);
+  static std::vector<Index>
+  rowOrder (const RowMajorMatrixXf &row_distances);
 
-    /** \brief compute () with or without the surface distances. */
-    bool
-    computeRows (std::vector<pcl::index_t> &reference_indices, Eigen::MatrixXf &gdm,
-                 RowMajorMatrixXf *surface_distances);
+  /** \brief compute () with or without the surface distances. */
+  bool
+  computeRows (std::vector<pcl::index_t> &reference_indices, Eigen::MatrixXf &gdm, RowMajorMatrixXf *surface_distances);
 
-    /** \brief Farthest points, ties broken by the lowest vertex of the input graph. */
-    void
-    farthestPointSampling (ShortestPathSearch &search, const std::vector<Index> &vertex_of,
-                           std::vector<Index> &chosen) const;
+  /** \brief Farthest points, ties broken by the lowest vertex of the input graph. */
+  void
+  farthestPointSampling (ShortestPathSearch &search, const std::vector<Index> &vertex_of,
+                         std::vector<Index> &chosen) const;
 
-    /** \brief A uniform draw of distinct vertices of the component. */
-    void
-    uniformSampling (const std::vector<Index> &vertex_of, std::vector<Index> &chosen) const;
+  /** \brief A uniform draw of distinct vertices of the component. */
+  void
+  uniformSampling (const std::vector<Index> &vertex_of, std::vector<Index> &chosen) const;
 
-    GeodesicGraph::ConstPtr graph_;
-    int reference_points_ = kDefaultReferencePoints;
-    SamplingMethod method_ = SamplingMethod::FARTHEST_POINT;
-    unsigned seed_ = 0;
-    unsigned int threads_ = resolveThreadCount (0);
-    std::size_t dropped_vertices_ = 0;
+  GeodesicGraph::ConstPtr graph_;
+  int reference_points_ = kDefaultReferencePoints;
+  SamplingMethod method_ = SamplingMethod::FARTHEST_POINT;
+  unsigned seed_ = 0;
+  unsigned int threads_ = resolveThreadCount (0);
+  std::size_t dropped_vertices_ = 0;
 };
 } // namespace isomatch
 } // namespace pcl

@@ -19,37 +19,37 @@ namespace isomatch
 template <typename PointInT, typename PointOutT = ShapeDNASpectrum<50>>
 class LaplaceBeltramiSpectrum : public LaplaceBeltramiFeature<PointInT, PointOutT>
 {
-  public:
-    using Ptr = shared_ptr<LaplaceBeltramiSpectrum<PointInT, PointOutT>>;
-    using ConstPtr = shared_ptr<const LaplaceBeltramiSpectrum<PointInT, PointOutT>>;
-    using PointCloudOut = typename LaplaceBeltramiFeature<PointInT, PointOutT>::PointCloudOut;
+public:
+  using Ptr = shared_ptr<LaplaceBeltramiSpectrum<PointInT, PointOutT>>;
+  using ConstPtr = shared_ptr<const LaplaceBeltramiSpectrum<PointInT, PointOutT>>;
+  using PointCloudOut = typename LaplaceBeltramiFeature<PointInT, PointOutT>::PointCloudOut;
 
-    LaplaceBeltramiSpectrum ()
-    {
-      this->feature_name_ = "LaplaceBeltramiSpectrum";
-      this->eigenpair_count_ = PointOutT::descriptorSize () + 1;
-    }
+  LaplaceBeltramiSpectrum ()
+  {
+    this->feature_name_ = "LaplaceBeltramiSpectrum";
+    this->eigenpair_count_ = PointOutT::descriptorSize () + 1;
+  }
 
-    /** \brief Multiply the eigenvalues by the area (default true). */
-    void
-    setScaleInvariant (bool scale_invariant)
-    {
-      scale_invariant_ = scale_invariant;
-    }
+  /** \brief Multiply the eigenvalues by the area (default true). */
+  void
+  setScaleInvariant (bool scale_invariant)
+  {
+    scale_invariant_ = scale_invariant;
+  }
 
-    /** \brief Whether the eigenvalues are multiplied by the area. */
-    bool
-    getScaleInvariant () const
-    {
-      return scale_invariant_;
-    }
+  /** \brief Whether the eigenvalues are multiplied by the area. */
+  bool
+  getScaleInvariant () const
+  {
+    return scale_invariant_;
+  }
 
-  protected:
-    void
-    computeFeature (PointCloudOut &output) override;
+protected:
+  void
+  computeFeature (PointCloudOut &output) override;
 
-  private:
-    bool scale_invariant_ = true;
+private:
+  bool scale_invariant_ = true;
 };
 } // namespace isomatch
 } // namespace pcl

@@ -31,7 +31,7 @@ namespace isomatch
   * NaN or infinite values
   */
 bool
-solveLinearAssignment (const RowMajorMatrixXf &cost, std::vector<int> &row_to_column,
-                       double &total_cost, std::string &error);
+solveLinearAssignment (const RowMajorMatrixXf &cost, std::vector<int> &row_to_column, double &total_cost,
+                       std::string &error);
 } // namespace isomatch
 } // namespace pcl

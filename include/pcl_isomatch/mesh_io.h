@@ -43,8 +43,7 @@ loadMesh (const std::string &path, pcl::PolygonMesh &mesh, std::string &error);
   * \return true on success
   */
 bool
-saveCloud (const std::string &path, const pcl::PointCloud<pcl::PointNormal> &cloud,
-           std::string &error);
+saveCloud (const std::string &path, const pcl::PointCloud<pcl::PointNormal> &cloud, std::string &error);
 
 /** \brief Write positions only (x y z, as a scanner gives them), like the oriented overload. */
 bool

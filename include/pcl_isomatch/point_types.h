@@ -79,27 +79,15 @@ struct WaveKernelSignature
 } // namespace isomatch
 } // namespace pcl
 
-POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<8>,
-                                   (float[8], histogram, gdm_histogram))
-POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<16>,
-                                   (float[16], histogram, gdm_histogram))
-POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<32>,
-                                   (float[32], histogram, gdm_histogram))
-POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<64>,
-                                   (float[64], histogram, gdm_histogram))
-POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::ShapeDNASpectrum<20>,
-                                   (float[20], histogram, shapedna))
-POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::ShapeDNASpectrum<30>,
-                                   (float[30], histogram, shapedna))
-POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::ShapeDNASpectrum<50>,
-                                   (float[50], histogram, shapedna))
-POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::ShapeDNASpectrum<100>,
-                                   (float[100], histogram, shapedna))
-POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::HeatKernelSignature<8>,
-                                   (float[8], histogram, hks))
-POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::HeatKernelSignature<16>,
-                                   (float[16], histogram, hks))
-POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::WaveKernelSignature<16>,
-                                   (float[16], histogram, wks))
-POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::WaveKernelSignature<32>,
-                                   (float[32], histogram, wks))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<8>, (float[8], histogram, gdm_histogram))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<16>, (float[16], histogram, gdm_histogram))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<32>, (float[32], histogram, gdm_histogram))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<64>, (float[64], histogram, gdm_histogram))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::ShapeDNASpectrum<20>, (float[20], histogram, shapedna))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::ShapeDNASpectrum<30>, (float[30], histogram, shapedna))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::ShapeDNASpectrum<50>, (float[50], histogram, shapedna))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::ShapeDNASpectrum<100>, (float[100], histogram, shapedna))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::HeatKernelSignature<8>, (float[8], histogram, hks))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::HeatKernelSignature<16>, (float[16], histogram, hks))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::WaveKernelSignature<16>, (float[16], histogram, wks))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::WaveKernelSignature<32>, (float[32], histogram, wks))

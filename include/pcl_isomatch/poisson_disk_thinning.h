@@ -31,64 +31,64 @@ namespace isomatch
 template <typename PointT>
 class PoissonDiskThinning : public pcl::PCLBase<PointT>
 {
-  public:
-    using Ptr = shared_ptr<PoissonDiskThinning<PointT>>;
-    using ConstPtr = shared_ptr<const PoissonDiskThinning<PointT>>;
+public:
+  using Ptr = shared_ptr<PoissonDiskThinning<PointT>>;
+  using ConstPtr = shared_ptr<const PoissonDiskThinning<PointT>>;
 
-    PoissonDiskThinning () = default;
+  PoissonDiskThinning () = default;
 
-    /** \brief Set M, the largest number of points to keep.
+  /** \brief Set M, the largest number of points to keep.
       * \param[in] max_points at least 1 (default: no limit, every finite point is kept)
       */
-    void
-    setMaxPoints (std::size_t max_points)
-    {
-      max_points_ = max_points;
-    }
+  void
+  setMaxPoints (std::size_t max_points)
+  {
+    max_points_ = max_points;
+  }
 
-    /** \brief The largest number of points to keep. */
-    std::size_t
-    getMaxPoints () const
-    {
-      return max_points_;
-    }
+  /** \brief The largest number of points to keep. */
+  std::size_t
+  getMaxPoints () const
+  {
+    return max_points_;
+  }
 
-    /** \brief Choose the subset.
+  /** \brief Choose the subset.
       * \param[out] kept the cloud indices of the kept points, in increasing order of their
       * position in the input indices (all input indices when no thinning is needed)
       * \return false (after a PCL_ERROR, \a kept untouched) without an input cloud or when M is 0
       */
-    bool
-    compute (pcl::Indices &kept);
+  bool
+  compute (pcl::Indices &kept);
 
-    /** \brief The radius ρ of the last compute (): kept points are at least this far apart;
+  /** \brief The radius ρ of the last compute (): kept points are at least this far apart;
       * 0 when the input was returned whole. */
-    float
-    getRadius () const
-    {
-      return radius_;
-    }
+  float
+  getRadius () const
+  {
+    return radius_;
+  }
 
-    /** \brief The key of a point's place in the visiting order: a 64-bit mix (splitmix64's
+  /** \brief The key of a point's place in the visiting order: a 64-bit mix (splitmix64's
       * finaliser) of the bit patterns of its coordinates.
       * \param[in] position the point
       */
-    static std::uint64_t
-    coordinateHash (const Eigen::Vector3f &position);
+  static std::uint64_t
+  coordinateHash (const Eigen::Vector3f &position);
 
-  protected:
-    using pcl::PCLBase<PointT>::input_;
-    using pcl::PCLBase<PointT>::indices_;
+protected:
+  using pcl::PCLBase<PointT>::input_;
+  using pcl::PCLBase<PointT>::indices_;
 
-  private:
-    /** \brief The greedy sample of \a points visited in \a order for the radius \a radius, as
+private:
+  /** \brief The greedy sample of \a points visited in \a order for the radius \a radius, as
       * positions in \a points. */
-    static void
-    thin (const std::vector<Eigen::Vector3f> &points, const std::vector<std::uint32_t> &order, float radius,
-          std::vector<std::uint32_t> &kept);
+  static void
+  thin (const std::vector<Eigen::Vector3f> &points, const std::vector<std::uint32_t> &order, float radius,
+        std::vector<std::uint32_t> &kept);
 
-    std::size_t max_points_ = std::numeric_limits<std::size_t>::max ();
-    float radius_ = 0.f;
+  std::size_t max_points_ = std::numeric_limits<std::size_t>::max ();
+  float radius_ = 0.f;
 };
 } // namespace isomatch
 } // namespace pcl

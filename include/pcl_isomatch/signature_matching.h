@@ -36,7 +36,6 @@ struct SignatureMatch
   * differ in N or B
   */
 bool
-matchSignatures (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y, SignatureMatch &match,
-                 std::string &error);
+matchSignatures (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y, SignatureMatch &match, std::string &error);
 } // namespace isomatch
 } // namespace pcl

@@ -35,8 +35,8 @@ isSignatureFile (const std::string &path);
   * \param[out] error one line: what failed, which file, what to do
   */
 bool
-obtainSignature (const std::string &path, const SignatureOptions &options,
-                 RowMajorMatrixXf &signature, SignatureSourceReport &report, std::string &error);
+obtainSignature (const std::string &path, const SignatureOptions &options, RowMajorMatrixXf &signature,
+                 SignatureSourceReport &report, std::string &error);
 
 /** \brief Read a spectral signature file, or load a mesh / cloud and compute its spectral
   * signature (options.spectral), with the mesh's own Laplacian and area for a mesh.

@@ -46,8 +46,8 @@ enum class SpectralScale
   * \return one row per entry of \a rows, one column per time
   */
 Eigen::MatrixXd
-heatKernelSignature (const LaplacianEigenpairs &eigenpairs, const std::vector<int> &rows,
-                     const Eigen::VectorXd &times, SpectralScale scale);
+heatKernelSignature (const LaplacianEigenpairs &eigenpairs, const std::vector<int> &rows, const Eigen::VectorXd &times,
+                     SpectralScale scale);
 
 /** \brief Diffusion times log-spaced from 4 ln 10 / λ_K to 4 ln 10 / λ₁ (Sun et al. §4.1), in
   * the units of \a scale; \a count of them.

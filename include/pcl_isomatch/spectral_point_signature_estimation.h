@@ -21,34 +21,34 @@ namespace isomatch
 template <typename PointInT, typename PointOutT = HeatKernelSignature<16>>
 class HeatKernelSignatureEstimation : public LaplaceBeltramiFeature<PointInT, PointOutT>
 {
-  public:
-    using Ptr = shared_ptr<HeatKernelSignatureEstimation<PointInT, PointOutT>>;
-    using ConstPtr = shared_ptr<const HeatKernelSignatureEstimation<PointInT, PointOutT>>;
-    using PointCloudOut = typename LaplaceBeltramiFeature<PointInT, PointOutT>::PointCloudOut;
+public:
+  using Ptr = shared_ptr<HeatKernelSignatureEstimation<PointInT, PointOutT>>;
+  using ConstPtr = shared_ptr<const HeatKernelSignatureEstimation<PointInT, PointOutT>>;
+  using PointCloudOut = typename LaplaceBeltramiFeature<PointInT, PointOutT>::PointCloudOut;
 
-    HeatKernelSignatureEstimation () { this->feature_name_ = "HeatKernelSignatureEstimation"; }
+  HeatKernelSignatureEstimation () { this->feature_name_ = "HeatKernelSignatureEstimation"; }
 
-    /** \brief Raw or unit-area eigenpairs (default SpectralScale::UNIT_AREA). */
-    void
-    setScale (SpectralScale scale)
-    {
-      scale_ = scale;
-    }
+  /** \brief Raw or unit-area eigenpairs (default SpectralScale::UNIT_AREA). */
+  void
+  setScale (SpectralScale scale)
+  {
+    scale_ = scale;
+  }
 
-    /** \brief Set the diffusion times, T of them; empty (the default) for heatKernelTimes (). */
-    void
-    setTimes (const Eigen::VectorXd &times)
-    {
-      times_ = times;
-    }
+  /** \brief Set the diffusion times, T of them; empty (the default) for heatKernelTimes (). */
+  void
+  setTimes (const Eigen::VectorXd &times)
+  {
+    times_ = times;
+  }
 
-  protected:
-    void
-    computeFeature (PointCloudOut &output) override;
+protected:
+  void
+  computeFeature (PointCloudOut &output) override;
 
-  private:
-    SpectralScale scale_ = SpectralScale::UNIT_AREA;
-    Eigen::VectorXd times_;
+private:
+  SpectralScale scale_ = SpectralScale::UNIT_AREA;
+  Eigen::VectorXd times_;
 };
 
 /** \brief The wave kernel signature (Aubry, Schlickewei & Cremers 2011) of each input point (of
@@ -59,26 +59,26 @@ class HeatKernelSignatureEstimation : public LaplaceBeltramiFeature<PointInT, Po
 template <typename PointInT, typename PointOutT = WaveKernelSignature<16>>
 class WaveKernelSignatureEstimation : public LaplaceBeltramiFeature<PointInT, PointOutT>
 {
-  public:
-    using Ptr = shared_ptr<WaveKernelSignatureEstimation<PointInT, PointOutT>>;
-    using ConstPtr = shared_ptr<const WaveKernelSignatureEstimation<PointInT, PointOutT>>;
-    using PointCloudOut = typename LaplaceBeltramiFeature<PointInT, PointOutT>::PointCloudOut;
+public:
+  using Ptr = shared_ptr<WaveKernelSignatureEstimation<PointInT, PointOutT>>;
+  using ConstPtr = shared_ptr<const WaveKernelSignatureEstimation<PointInT, PointOutT>>;
+  using PointCloudOut = typename LaplaceBeltramiFeature<PointInT, PointOutT>::PointCloudOut;
 
-    WaveKernelSignatureEstimation () { this->feature_name_ = "WaveKernelSignatureEstimation"; }
+  WaveKernelSignatureEstimation () { this->feature_name_ = "WaveKernelSignatureEstimation"; }
 
-    /** \brief Raw or unit-area eigenpairs (default SpectralScale::UNIT_AREA). */
-    void
-    setScale (SpectralScale scale)
-    {
-      scale_ = scale;
-    }
+  /** \brief Raw or unit-area eigenpairs (default SpectralScale::UNIT_AREA). */
+  void
+  setScale (SpectralScale scale)
+  {
+    scale_ = scale;
+  }
 
-  protected:
-    void
-    computeFeature (PointCloudOut &output) override;
+protected:
+  void
+  computeFeature (PointCloudOut &output) override;
 
-  private:
-    SpectralScale scale_ = SpectralScale::UNIT_AREA;
+private:
+  SpectralScale scale_ = SpectralScale::UNIT_AREA;
 };
 } // namespace isomatch
 } // namespace pcl

@@ -61,8 +61,7 @@ struct SurfaceLoadingReport
   * points span no measurable extent
   */
 bool
-loadSurface (const std::string &path, const SurfaceLoadingOptions &options,
-             pcl::PointCloud<pcl::PointNormal> &cloud, std::string &error,
-             SurfaceLoadingReport *report = nullptr);
+loadSurface (const std::string &path, const SurfaceLoadingOptions &options, pcl::PointCloud<pcl::PointNormal> &cloud,
+             std::string &error, SurfaceLoadingReport *report = nullptr);
 } // namespace isomatch
 } // namespace pcl

@@ -63,8 +63,7 @@ readLabels (const std::string &path, std::map<std::string, std::string> &labels,
     const std::string label = comma == std::string::npos ? "" : trim (line.substr (comma + 1));
     if (name.empty () || label.empty () || label.find (',') != std::string::npos)
     {
-      error = "labels file '" + path + "' line " + std::to_string (number) +
-              " is not 'name,class'; fix that line";
+      error = "labels file '" + path + "' line " + std::to_string (number) + " is not 'name,class'; fix that line";
       return false;
     }
     labels[name] = label;
@@ -74,8 +73,8 @@ readLabels (const std::string &path, std::map<std::string, std::string> &labels,
 } // namespace
 
 bool
-listCollection (const std::string &folder, const std::string &labels_file,
-                std::vector<CollectionEntry> &entries, std::string &error)
+listCollection (const std::string &folder, const std::string &labels_file, std::vector<CollectionEntry> &entries,
+                std::string &error)
 {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -99,7 +98,8 @@ listCollection (const std::string &folder, const std::string &labels_file,
     const auto label = labels.find (entry.name);
     if (!labels_file.empty () && label == labels.end ())
     {
-      error = "labels file '" + labels_file + "' has no class for '" + entry.name + "'; add a line " + entry.name + ",<class>";
+      error = "labels file '" + labels_file + "' has no class for '" + entry.name + "'; add a line " + entry.name +
+              ",<class>";
       return false;
     }
     entry.label = label != labels.end () ? label->second : classFromFileName (entry.name);

@@ -15,12 +15,10 @@ namespace pcl
 namespace isomatch
 {
 bool
-describeCollection (const std::vector<CollectionEntry> &entries,
-                    const std::vector<RetrievalMethod::Ptr> &methods, const SignatureOptions &options,
-                    const std::string &cache_folder, int threads,
+describeCollection (const std::vector<CollectionEntry> &entries, const std::vector<RetrievalMethod::Ptr> &methods,
+                    const SignatureOptions &options, const std::string &cache_folder, int threads,
                     const std::function<void (std::size_t, std::size_t)> &progress,
-                    const std::function<bool ()> &interrupted, CollectionDescriptors &result,
-                    std::string &error)
+                    const std::function<bool ()> &interrupted, CollectionDescriptors &result, std::string &error)
 {
   namespace fs = std::filesystem;
   result = CollectionDescriptors ();
@@ -33,13 +31,14 @@ describeCollection (const std::vector<CollectionEntry> &entries,
     fs::create_directories (folder, ec);
     if (ec)
     {
-      error = "cannot create the cache folder '" + folder.string () + "': " + ec.message () +
-              "; choose a writable OUT_DIR";
+      error =
+          "cannot create the cache folder '" + folder.string () + "': " + ec.message () + "; choose a writable OUT_DIR";
       return false;
     }
     if (const std::size_t removed = removeStaleTemporaries (folder.string ()))
       PCL_WARN ("[pcl::isomatch::describeCollection] Removed %zu temporary files an earlier, "
-                "killed run left in '%s'.\n", removed, folder.string ().c_str ());
+                "killed run left in '%s'.\n",
+                removed, folder.string ().c_str ());
   }
 
   // Each shape loads its surface with one thread; the shapes share the cores.
@@ -49,7 +48,7 @@ describeCollection (const std::vector<CollectionEntry> &entries,
   std::size_t done = 0;
   // Read outside the critical section by every thread, so atomic.
   std::atomic<bool> failed (false), stopped (false);
-#pragma omp parallel for num_threads (threads > 0 ? threads : omp_get_num_procs ()) schedule (dynamic, 1)
+#pragma omp parallel for num_threads(threads > 0 ? threads : omp_get_num_procs()) schedule(dynamic, 1)
   for (std::ptrdiff_t s = 0; s < static_cast<std::ptrdiff_t> (entries.size ()); ++s)
   {
     const CollectionEntry &entry = entries[static_cast<std::size_t> (s)];
@@ -101,7 +100,7 @@ describeCollection (const std::vector<CollectionEntry> &entries,
       seconds[m] = timer.toc () / 1000.0;
       ++computed;
     }
-#pragma omp critical (pcl_isomatch_describe_collection)
+#pragma omp critical(pcl_isomatch_describe_collection)
     {
       if (!shape_error.empty () && !failed)
       {
@@ -125,9 +124,9 @@ describeCollection (const std::vector<CollectionEntry> &entries,
   if (stopped)
   {
     result.interrupted = true;
-    error = "interrupted after " + std::to_string (done) + " of " + std::to_string (entries.size ()) +
-            " shapes; the " + std::to_string (result.computed + result.cached) +
-            " descriptors done are in the cache '" + cache_folder + "', run again to resume";
+    error = "interrupted after " + std::to_string (done) + " of " + std::to_string (entries.size ()) + " shapes; the " +
+            std::to_string (result.computed + result.cached) + " descriptors done are in the cache '" + cache_folder +
+            "', run again to resume";
     return false;
   }
   return true;

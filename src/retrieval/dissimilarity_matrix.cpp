@@ -21,10 +21,9 @@ computeDissimilarityMatrix (const std::vector<RowMajorMatrixXf> &signatures, int
   for (std::size_t i = 1; i < count; ++i)
     if (signatures[i].rows () != signatures[0].rows () || signatures[i].cols () != signatures[0].cols ())
     {
-      error = "signature " + std::to_string (i) + " is " + std::to_string (signatures[i].rows ()) +
-              "×" + std::to_string (signatures[i].cols ()) + " but signature 0 is " +
-              std::to_string (signatures[0].rows ()) + "×" + std::to_string (signatures[0].cols ()) +
-              "; compute all with the same -n and -bins";
+      error = "signature " + std::to_string (i) + " is " + std::to_string (signatures[i].rows ()) + "×" +
+              std::to_string (signatures[i].cols ()) + " but signature 0 is " + std::to_string (signatures[0].rows ()) +
+              "×" + std::to_string (signatures[0].cols ()) + "; compute all with the same -n and -bins";
       return false;
     }
 
@@ -37,7 +36,7 @@ computeDissimilarityMatrix (const std::vector<RowMajorMatrixXf> &signatures, int
   dissimilarity = Eigen::MatrixXd::Zero (static_cast<Eigen::Index> (count), static_cast<Eigen::Index> (count));
   bool failed = false;
   const auto thread_count = resolveThreadCount (static_cast<unsigned int> (std::max (threads, 0)));
-#pragma omp parallel for num_threads (thread_count) schedule (dynamic, 4)
+#pragma omp parallel for num_threads(thread_count) schedule(dynamic, 4)
   for (std::ptrdiff_t p = 0; p < static_cast<std::ptrdiff_t> (pairs.size ()); ++p)
   {
     const auto [i, j] = pairs[static_cast<std::size_t> (p)];
@@ -48,7 +47,7 @@ computeDissimilarityMatrix (const std::vector<RowMajorMatrixXf> &signatures, int
       value = match.dissimilarity;
     else
     {
-#pragma omp critical (pcl_isomatch_dissimilarity_error)
+#pragma omp critical(pcl_isomatch_dissimilarity_error)
       {
         failed = true;
         error = pair_error;
@@ -93,8 +92,8 @@ saveDissimilarityMatrix (const std::string &path, const Eigen::MatrixXd &dissimi
 
 bool
 computeSpectralDissimilarityMatrix (const std::vector<SpectralSignature> &signatures,
-                                    const SpectralMatchingWeights &weights, int threads,
-                                    Eigen::MatrixXd &dissimilarity, std::string &error)
+                                    const SpectralMatchingWeights &weights, int threads, Eigen::MatrixXd &dissimilarity,
+                                    std::string &error)
 {
   std::vector<RowMajorMatrixXf> rows;
   rows.reserve (signatures.size ());

@@ -37,8 +37,7 @@ scoreQuery (const std::vector<int> &ranking, const std::vector<std::string> &lab
 
   const int relevant = static_cast<int> (ranks.size ());
   auto found_within = [&ranks] (int top) {
-    return static_cast<int> (std::count_if (ranks.begin (), ranks.end (),
-                                            [top] (int rank) { return rank <= top; }));
+    return static_cast<int> (std::count_if (ranks.begin (), ranks.end (), [top] (int rank) { return rank <= top; }));
   };
   auto average_precision = [&ranks] (int count) {
     double sum = 0.0;
@@ -67,30 +66,26 @@ scoreQuery (const std::vector<int> &ranking, const std::vector<std::string> &lab
 }
 
 bool
-checkInput (const Eigen::MatrixXd &dissimilarity,
-            const std::vector<std::string> &labels,
-            std::string &error)
+checkInput (const Eigen::MatrixXd &dissimilarity, const std::vector<std::string> &labels, std::string &error)
 {
   if (dissimilarity.rows () != dissimilarity.cols ())
   {
     error = "dissimilarity matrix is " + std::to_string (dissimilarity.rows ()) + "x" +
-            std::to_string (dissimilarity.cols ()) + ", not square; give one row and one " +
-            "column per shape";
+            std::to_string (dissimilarity.cols ()) + ", not square; give one row and one " + "column per shape";
     return false;
   }
   if (static_cast<std::size_t> (dissimilarity.rows ()) != labels.size ())
   {
-    error = "dissimilarity matrix has " + std::to_string (dissimilarity.rows ()) +
-            " rows but there are " + std::to_string (labels.size ()) +
-            " labels; give one label per shape";
+    error = "dissimilarity matrix has " + std::to_string (dissimilarity.rows ()) + " rows but there are " +
+            std::to_string (labels.size ()) + " labels; give one label per shape";
     return false;
   }
   for (Eigen::Index i = 0; i < dissimilarity.rows (); ++i)
     for (Eigen::Index j = 0; j < dissimilarity.cols (); ++j)
       if (i != j && !std::isfinite (dissimilarity (i, j)))
       {
-        error = "dissimilarity (" + std::to_string (i) + ", " + std::to_string (j) +
-                ") is not finite; recompute that pair";
+        error =
+            "dissimilarity (" + std::to_string (i) + ", " + std::to_string (j) + ") is not finite; recompute that pair";
         return false;
       }
   return true;
@@ -115,17 +110,14 @@ rankByDissimilarity (const Eigen::MatrixXd &dissimilarity, int query)
   for (int j = 0; j < static_cast<int> (dissimilarity.cols ()); ++j)
     if (j != query)
       others.push_back (j);
-  std::stable_sort (others.begin (), others.end (), [&] (int a, int b) {
-    return dissimilarity (query, a) < dissimilarity (query, b);
-  });
+  std::stable_sort (others.begin (), others.end (),
+                    [&] (int a, int b) { return dissimilarity (query, a) < dissimilarity (query, b); });
   return others;
 }
 
 bool
-evaluateRetrieval (const Eigen::MatrixXd &dissimilarity,
-                   const std::vector<std::string> &labels,
-                   RetrievalScores &scores,
-                   std::string &error)
+evaluateRetrieval (const Eigen::MatrixXd &dissimilarity, const std::vector<std::string> &labels,
+                   RetrievalScores &scores, std::string &error)
 {
   if (!checkInput (dissimilarity, labels, error))
     return false;

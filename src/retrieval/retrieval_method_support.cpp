@@ -73,11 +73,11 @@ DescriptorDistanceMethod::dissimilarityMatrix (const std::vector<RowMajorMatrixX
       return false;
     }
   dissimilarity = Eigen::MatrixXd::Zero (count, count);
-#pragma omp parallel for num_threads (threads > 0 ? threads : omp_get_num_procs ()) schedule (dynamic, 1)
+#pragma omp parallel for num_threads(threads > 0 ? threads : omp_get_num_procs()) schedule(dynamic, 1)
   for (Eigen::Index i = 0; i < count; ++i)
     for (Eigen::Index j = i + 1; j < count; ++j)
-      dissimilarity (i, j) = distance_ (descriptors[static_cast<std::size_t> (i)],
-                                        descriptors[static_cast<std::size_t> (j)]);
+      dissimilarity (i, j) =
+          distance_ (descriptors[static_cast<std::size_t> (i)], descriptors[static_cast<std::size_t> (j)]);
   dissimilarity.triangularView<Eigen::StrictlyLower> () = dissimilarity.transpose ();
   return true;
 }

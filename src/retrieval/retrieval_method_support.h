@@ -41,8 +41,8 @@ public:
   DescriptorDistanceMethod (Distance distance) : distance_ (std::move (distance)) {}
 
   bool
-  dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads,
-                       Eigen::MatrixXd &dissimilarity, std::string &error) const override;
+  dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads, Eigen::MatrixXd &dissimilarity,
+                       std::string &error) const override;
 
 private:
   Distance distance_;

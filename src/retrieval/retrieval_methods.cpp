@@ -49,12 +49,20 @@ class MatchingMethod : public RetrievalMethod
 {
 public:
   MatchingMethod (std::string name, std::string title, SignatureParameters parameters, double area_weight = 0.0)
-  : name_ (std::move (name)), title_ (std::move (title)), parameters_ (parameters), area_weight_ (area_weight)
+      : name_ (std::move (name)), title_ (std::move (title)), parameters_ (parameters), area_weight_ (area_weight)
   {
     parameters_.threads = 1; // shapes are described in parallel, one per thread
   }
-  std::string getName () const override { return name_; }
-  std::string getTitle () const override { return title_; }
+  std::string
+  getName () const override
+  {
+    return name_;
+  }
+  std::string
+  getTitle () const override
+  {
+    return title_;
+  }
   std::string
   describeParameters () const override
   {
@@ -86,8 +94,8 @@ public:
   }
 
   bool
-  dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads,
-                       Eigen::MatrixXd &dissimilarity, std::string &error) const override
+  dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads, Eigen::MatrixXd &dissimilarity,
+                       std::string &error) const override
   {
     if (area_weight_ <= 0.0)
       return computeDissimilarityMatrix (descriptors, threads, dissimilarity, error);
@@ -108,8 +116,8 @@ public:
     for (Eigen::Index i = 0; i < dissimilarity.rows (); ++i)
       for (Eigen::Index j = 0; j < dissimilarity.cols (); ++j)
         if (i != j)
-          dissimilarity (i, j) += area_weight_ * static_cast<double> (signatures[i].rows ()) *
-                                  logSizeDifference (areas[i], areas[j]);
+          dissimilarity (i, j) +=
+              area_weight_ * static_cast<double> (signatures[i].rows ()) * logSizeDifference (areas[i], areas[j]);
     return true;
   }
 
@@ -123,8 +131,16 @@ class D2Method : public DescriptorDistanceMethod
 {
 public:
   explicit D2Method (unsigned seed) : DescriptorDistanceMethod (l1Distance), seed_ (seed) {}
-  std::string getName () const override { return "d2"; }
-  std::string getTitle () const override { return "Osada02 D2"; }
+  std::string
+  getName () const override
+  {
+    return "d2";
+  }
+  std::string
+  getTitle () const override
+  {
+    return "Osada02 D2";
+  }
   std::string
   describeParameters () const override
   {
@@ -152,17 +168,26 @@ class GeodesicDistributionMethod : public DescriptorDistanceMethod
 {
 public:
   using FromGDM = std::function<RowMajorMatrixXf (const Eigen::MatrixXf &, int)>;
-  GeodesicDistributionMethod (std::string name, std::string title, SignatureParameters parameters,
-                              FromGDM from_gdm, Distance distance)
-  : DescriptorDistanceMethod (std::move (distance)), name_ (std::move (name)), title_ (std::move (title)),
-    parameters_ (gdmOnly (parameters, kGeodesicDistributionPoints)), from_gdm_ (std::move (from_gdm))
+  GeodesicDistributionMethod (std::string name, std::string title, SignatureParameters parameters, FromGDM from_gdm,
+                              Distance distance)
+      : DescriptorDistanceMethod (std::move (distance)), name_ (std::move (name)), title_ (std::move (title)),
+        parameters_ (gdmOnly (parameters, kGeodesicDistributionPoints)), from_gdm_ (std::move (from_gdm))
   {}
-  std::string getName () const override { return name_; }
-  std::string getTitle () const override { return title_; }
+  std::string
+  getName () const override
+  {
+    return name_;
+  }
+  std::string
+  getTitle () const override
+  {
+    return title_;
+  }
   std::string
   describeParameters () const override
   {
-    return name_ + " " + describeSignatureParameters (parameters_) + " distribution_bins=" + std::to_string (kGlobalHistogramBins);
+    return name_ + " " + describeSignatureParameters (parameters_) +
+           " distribution_bins=" + std::to_string (kGlobalHistogramBins);
   }
   bool
   describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
@@ -185,9 +210,21 @@ class ESFMethod : public DescriptorDistanceMethod
 {
 public:
   ESFMethod () : DescriptorDistanceMethod (l1Distance) {}
-  std::string getName () const override { return "esf"; }
-  std::string getTitle () const override { return "PCL ESF"; }
-  std::string describeParameters () const override { return "esf pcl-1.13 default"; }
+  std::string
+  getName () const override
+  {
+    return "esf";
+  }
+  std::string
+  getTitle () const override
+  {
+    return "PCL ESF";
+  }
+  std::string
+  describeParameters () const override
+  {
+    return "esf pcl-1.13 default";
+  }
   bool
   describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
   {
@@ -215,14 +252,22 @@ class GromovHausdorffMethod : public DescriptorDistanceMethod
 {
 public:
   explicit GromovHausdorffMethod (SignatureParameters parameters)
-  : DescriptorDistanceMethod (
-        [] (const RowMajorMatrixXf &a, const RowMajorMatrixXf &b) { return gromovHausdorffUpperBound (a, b); }),
-    parameters_ (gdmOnly (parameters, kGromovHausdorffPoints))
+      : DescriptorDistanceMethod (
+            [] (const RowMajorMatrixXf &a, const RowMajorMatrixXf &b) { return gromovHausdorffUpperBound (a, b); }),
+        parameters_ (gdmOnly (parameters, kGromovHausdorffPoints))
   {
     parameters_.sampling = SamplingMethod::FARTHEST_POINT;
   }
-  std::string getName () const override { return "memoli05"; }
-  std::string getTitle () const override { return "Memoli05"; }
+  std::string
+  getName () const override
+  {
+    return "memoli05";
+  }
+  std::string
+  getTitle () const override
+  {
+    return "Memoli05";
+  }
   std::string
   describeParameters () const override
   {
@@ -253,12 +298,21 @@ class DepthImageMethod : public DescriptorDistanceMethod
 {
 public:
   DepthImageMethod () : DescriptorDistanceMethod (l1Distance) {}
-  std::string getName () const override { return "depth"; }
-  std::string getTitle () const override { return "Depth-images"; }
+  std::string
+  getName () const override
+  {
+    return "depth";
+  }
+  std::string
+  getTitle () const override
+  {
+    return "Depth-images";
+  }
   std::string
   describeParameters () const override
   {
-    return "depth size=" + std::to_string (parameters_.image_size) + " k=" + std::to_string (parameters_.max_frequency) +
+    return "depth size=" + std::to_string (parameters_.image_size) +
+           " k=" + std::to_string (parameters_.max_frequency) +
            " splat_neighbours=" + std::to_string (parameters_.splat_neighbours) + " pose=pca-centroid-box";
   }
   bool
@@ -277,12 +331,25 @@ class AreaMethod : public DescriptorDistanceMethod
 {
 public:
   AreaMethod ()
-  : DescriptorDistanceMethod (
-        [] (const RowMajorMatrixXf &a, const RowMajorMatrixXf &b) { return logSizeDifference (a (0, 0), b (0, 0)); })
+      : DescriptorDistanceMethod ([] (const RowMajorMatrixXf &a, const RowMajorMatrixXf &b) {
+          return logSizeDifference (a (0, 0), b (0, 0));
+        })
   {}
-  std::string getName () const override { return "area"; }
-  std::string getTitle () const override { return "Surface area alone"; }
-  std::string describeParameters () const override { return "area " + describeAreaSource (); }
+  std::string
+  getName () const override
+  {
+    return "area";
+  }
+  std::string
+  getTitle () const override
+  {
+    return "Surface area alone";
+  }
+  std::string
+  describeParameters () const override
+  {
+    return "area " + describeAreaSource ();
+  }
   bool
   describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
   {
@@ -298,7 +365,8 @@ public:
 std::vector<std::string>
 retrievalMethodNames ()
 {
-  std::vector<std::string> names = {"fps", "us", "g2fps", "hamza03", "memoli05", "g2", "depth", "d2", "esf", "fps_area", "area"};
+  std::vector<std::string> names = {"fps",   "us", "g2fps", "hamza03",  "memoli05", "g2",
+                                    "depth", "d2", "esf",   "fps_area", "area"};
   for (const std::string &name : detail::spectralRetrievalMethodNames ())
     names.push_back (name);
   return names;
@@ -320,7 +388,8 @@ makeRetrievalMethod (const std::string &name, const SignatureOptions &options, s
   if (name == "area")
     return std::make_shared<AreaMethod> ();
   if (name == "g2fps")
-    return std::make_shared<GeodesicDistributionMethod> ("g2fps", "Osada02 G2 FPS", fps, computeG2Histogram, l1Distance);
+    return std::make_shared<GeodesicDistributionMethod> ("g2fps", "Osada02 G2 FPS", fps, computeG2Histogram,
+                                                         l1Distance);
   if (name == "g2")
     return std::make_shared<GeodesicDistributionMethod> ("g2", "Osada02 G2", uniform, computeG2Histogram, l1Distance);
   if (name == "hamza03")

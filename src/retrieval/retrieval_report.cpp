@@ -75,7 +75,8 @@ saveDissimilarityImage (const std::string &path, const Eigen::MatrixXd &dissimil
     for (int x = 0; x < side; ++x)
     {
       const int i = y / cell, j = x / cell;
-      const auto grey = static_cast<unsigned char> (255.0 * std::clamp (dissimilarity (i, j) / maximum, 0.0, 1.0) + 0.5);
+      const auto grey =
+          static_cast<unsigned char> (255.0 * std::clamp (dissimilarity (i, j) / maximum, 0.0, 1.0) + 0.5);
       const bool separator = (y % cell == 0 && classStartsAt (i)) || (x % cell == 0 && classStartsAt (j));
       unsigned char *pixel = &rgb[(static_cast<std::size_t> (y) * side + x) * 3];
       pixel[0] = separator ? 220 : grey;
@@ -94,12 +95,12 @@ saveDissimilarityImage (const std::string &path, const Eigen::MatrixXd &dissimil
 }
 
 bool
-savePrecisionRecallSVG (const std::string &path, const std::vector<MethodScores> &methods,
-                        std::string &error)
+savePrecisionRecallSVG (const std::string &path, const std::vector<MethodScores> &methods, std::string &error)
 {
   // Plot area: 60..460 × 20..420 pixels, recall on x, precision on y, both 0..1.
   const double left = 60, top = 20, size = 400;
-  const char *colours[] = {"#d62728", "#1f77b4", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#17becf"};
+  const char *colours[] = {"#d62728", "#1f77b4", "#2ca02c", "#ff7f0e", "#9467bd",
+                           "#8c564b", "#e377c2", "#7f7f7f", "#17becf"};
   std::ostringstream svg;
   svg << "<svg xmlns='http://www.w3.org/2000/svg' width='680' height='470' font-family='sans-serif' font-size='12'>\n"
       << "<rect width='100%' height='100%' fill='white'/>\n";

@@ -46,14 +46,22 @@ class ShapeDNAMethod : public DescriptorDistanceMethod
 public:
   ShapeDNAMethod (std::string name, std::string title, const SpectralSignatureParameters &parameters, int count,
                   bool scale_invariant)
-  : DescriptorDistanceMethod ([] (const RowMajorMatrixXf &a, const RowMajorMatrixXf &b) {
-      return shapeDNADistance (a.row (0).transpose ().cast<double> (), b.row (0).transpose ().cast<double> ());
-    }),
-    name_ (std::move (name)), title_ (std::move (title)), parameters_ (parameters), count_ (count),
-    scale_invariant_ (scale_invariant)
+      : DescriptorDistanceMethod ([] (const RowMajorMatrixXf &a, const RowMajorMatrixXf &b) {
+          return shapeDNADistance (a.row (0).transpose ().cast<double> (), b.row (0).transpose ().cast<double> ());
+        }),
+        name_ (std::move (name)), title_ (std::move (title)), parameters_ (parameters), count_ (count),
+        scale_invariant_ (scale_invariant)
   {}
-  std::string getName () const override { return name_; }
-  std::string getTitle () const override { return title_; }
+  std::string
+  getName () const override
+  {
+    return name_;
+  }
+  std::string
+  getTitle () const override
+  {
+    return title_;
+  }
   std::string
   describeParameters () const override
   {
@@ -84,10 +92,18 @@ class SpectralMatchingMethod : public RetrievalMethod
 public:
   SpectralMatchingMethod (std::string name, std::string title, const SpectralSignatureParameters &parameters,
                           const SpectralMatchingWeights &weights)
-  : name_ (std::move (name)), title_ (std::move (title)), parameters_ (parameters), weights_ (weights)
+      : name_ (std::move (name)), title_ (std::move (title)), parameters_ (parameters), weights_ (weights)
   {}
-  std::string getName () const override { return name_; }
-  std::string getTitle () const override { return title_; }
+  std::string
+  getName () const override
+  {
+    return name_;
+  }
+  std::string
+  getTitle () const override
+  {
+    return title_;
+  }
   std::string
   describeParameters () const override
   {
@@ -115,14 +131,15 @@ public:
   }
 
   bool
-  dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads,
-                       Eigen::MatrixXd &dissimilarity, std::string &error) const override
+  dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads, Eigen::MatrixXd &dissimilarity,
+                       std::string &error) const override
   {
     std::vector<SpectralSignature> signatures (descriptors.size ());
     for (std::size_t d = 0; d < descriptors.size (); ++d)
       if (!unpackSpectralSignature (descriptors[d], signatures[d], error))
       {
-        error = name_ + " descriptor " + std::to_string (d) + " is " + error + "; delete the cache folder and run again";
+        error =
+            name_ + " descriptor " + std::to_string (d) + " is " + error + "; delete the cache folder and run again";
         return false;
       }
     return computeSpectralDissimilarityMatrix (signatures, weights_, threads, dissimilarity, error);

@@ -27,8 +27,7 @@ segmentDistance (const Eigen::Vector3d &p, const Eigen::Vector3d &a, const Eigen
 {
   const Eigen::Vector3d ab = b - a;
   const double length_squared = ab.squaredNorm ();
-  const double t = length_squared > 0.0 ? std::clamp ((p - a).dot (ab) / length_squared, 0.0, 1.0)
-                                        : 0.0;
+  const double t = length_squared > 0.0 ? std::clamp ((p - a).dot (ab) / length_squared, 0.0, 1.0) : 0.0;
   return (p - (a + t * ab)).norm ();
 }
 
@@ -38,8 +37,8 @@ limbDistance (const Skeleton &skeleton, const Skeleton::Limb &limb, const Eigen:
 {
   double distance = std::numeric_limits<double>::max ();
   for (std::size_t k = 0; k + 1 < limb.chain.size (); ++k)
-    distance = std::min (distance, segmentDistance (p, skeleton.joints[limb.chain[k]],
-                                                    skeleton.joints[limb.chain[k + 1]]));
+    distance =
+        std::min (distance, segmentDistance (p, skeleton.joints[limb.chain[k]], skeleton.joints[limb.chain[k + 1]]));
   return distance - limb.radius;
 }
 
@@ -59,9 +58,7 @@ smoothMin (double a, double b, double width)
 std::array<std::array<int, 4>, 6>
 freudenthalTetrahedra ()
 {
-  auto offset = [] (int corner) {
-    return Eigen::Vector3d (corner & 1, (corner >> 1) & 1, (corner >> 2) & 1);
-  };
+  auto offset = [] (int corner) { return Eigen::Vector3d (corner & 1, (corner >> 1) & 1, (corner >> 2) & 1); };
   std::array<std::array<int, 4>, 6> tetrahedra;
   std::array<int, 3> axes{0, 1, 2};
   int t = 0;
@@ -91,8 +88,7 @@ isOddPermutation (const std::array<int, 4> &order)
   * returns the mesh vertex on the edge between tetrahedron corners k and l. */
 template <typename VertexOn>
 void
-polygoniseTetrahedron (const std::array<double, 4> &value,
-                       const VertexOn &vertex_on,
+polygoniseTetrahedron (const std::array<double, 4> &value, const VertexOn &vertex_on,
                        std::vector<Eigen::Vector3i> &faces)
 {
   // Face opposite corner k, wound so its normal points away from k.
@@ -178,8 +174,7 @@ polylineFromTurns (double spacing, const std::vector<double> &turns)
   for (double turn : turns)
   {
     heading += turn;
-    points.push_back (points.back () +
-                      spacing * Eigen::Vector2d (std::cos (heading), std::sin (heading)));
+    points.push_back (points.back () + spacing * Eigen::Vector2d (std::cos (heading), std::sin (heading)));
   }
   return points;
 }
@@ -265,8 +260,7 @@ hasClearance (const Skeleton &skeleton, double gap)
       int previous = from;
       for (int piece = 1; piece < pieces; ++piece)
       {
-        position.push_back (skeleton.joints[from] + (skeleton.joints[joint] -
-                                                     skeleton.joints[from]) * piece / pieces);
+        position.push_back (skeleton.joints[from] + (skeleton.joints[joint] - skeleton.joints[from]) * piece / pieces);
         radius.push_back (limb.radius);
         links.emplace_back ();
         const int node = static_cast<int> (position.size ()) - 1;
@@ -302,8 +296,7 @@ hasClearance (const Skeleton &skeleton, double gap)
     for (int other = source + 1; other < nodes; ++other)
     {
       const double required = radius[source] + radius[other] + gap + skeleton.blend + step;
-      if (along[other] > 2.0 * required &&
-          (position[source] - position[other]).norm () < required)
+      if (along[other] > 2.0 * required && (position[source] - position[other]).norm () < required)
         return false;
     }
   }
@@ -323,8 +316,7 @@ skeletonSurface (const Skeleton &skeleton, double spacing)
     for (int joint : limb.chain)
       box.extend (skeleton.joints[joint]);
     const Eigen::Vector3d pad = Eigen::Vector3d::Constant (limb.radius + margin);
-    box = Eigen::AlignedBox3d (Eigen::Vector3d (box.min () - pad),
-                               Eigen::Vector3d (box.max () + pad));
+    box = Eigen::AlignedBox3d (Eigen::Vector3d (box.min () - pad), Eigen::Vector3d (box.max () + pad));
     reach.push_back (box);
     all.extend (box);
   }
@@ -345,8 +337,7 @@ skeletonSurface (const Skeleton &skeleton, double spacing)
 }
 
 TriangleMesh
-levelSetMesh (const std::function<double (const Eigen::Vector3d &)> &field,
-              const Eigen::AlignedBox3d &box,
+levelSetMesh (const std::function<double (const Eigen::Vector3d &)> &field, const Eigen::AlignedBox3d &box,
               double spacing)
 {
   static const auto tetrahedra = freudenthalTetrahedra ();
@@ -388,8 +379,7 @@ levelSetMesh (const std::function<double (const Eigen::Vector3d &)> &field,
         for (int corner = 0; corner < 8; ++corner)
         {
           const auto &slice = (corner & 4) ? above : below;
-          value[corner] = slice[static_cast<std::size_t> (y + ((corner >> 1) & 1)) * nx + x +
-                                (corner & 1)];
+          value[corner] = slice[static_cast<std::size_t> (y + ((corner >> 1) & 1)) * nx + x + (corner & 1)];
           negative += value[corner] < 0.0;
         }
         if (negative == 0 || negative == 8)
@@ -400,15 +390,12 @@ levelSetMesh (const std::function<double (const Eigen::Vector3d &)> &field,
         auto vertex_between = [&] (int k, int l) {
           const int low = (k & l) == k ? k : l;
           const int gx = x + (low & 1), gy = y + ((low >> 1) & 1), gz = z + ((low >> 2) & 1);
-          const std::int64_t key =
-              ((static_cast<std::int64_t> (gz) * ny + gy) * nx + gx) * 8 + (k ^ l);
+          const std::int64_t key = ((static_cast<std::int64_t> (gz) * ny + gy) * nx + gx) * 8 + (k ^ l);
           const auto found = vertex_of_edge.find (key);
           if (found != vertex_of_edge.end ())
             return found->second;
-          const Eigen::Vector3d pk =
-              grid_point (x + (k & 1), y + ((k >> 1) & 1), z + ((k >> 2) & 1));
-          const Eigen::Vector3d pl =
-              grid_point (x + (l & 1), y + ((l >> 1) & 1), z + ((l >> 2) & 1));
+          const Eigen::Vector3d pk = grid_point (x + (k & 1), y + ((k >> 1) & 1), z + ((k >> 2) & 1));
+          const Eigen::Vector3d pl = grid_point (x + (l & 1), y + ((l >> 1) & 1), z + ((l >> 2) & 1));
           const double t = value[k] / (value[k] - value[l]);
           mesh.vertices.push_back (pk + t * (pl - pk));
           const int index = static_cast<int> (mesh.vertices.size ()) - 1;
@@ -417,11 +404,9 @@ levelSetMesh (const std::function<double (const Eigen::Vector3d &)> &field,
         };
         for (const auto &tet : tetrahedra)
         {
-          const std::array<double, 4> tet_value{value[tet[0]], value[tet[1]], value[tet[2]],
-                                                value[tet[3]]};
+          const std::array<double, 4> tet_value{value[tet[0]], value[tet[1]], value[tet[2]], value[tet[3]]};
           polygoniseTetrahedron (
-              tet_value, [&] (int k, int l) { return vertex_between (tet[k], tet[l]); },
-              mesh.faces);
+              tet_value, [&] (int k, int l) { return vertex_between (tet[k], tet[l]); }, mesh.faces);
         }
       }
     std::swap (below, above);
@@ -453,8 +438,8 @@ toPolygonMesh (const TriangleMesh &mesh)
   pcl::PointCloud<pcl::PointXYZ> cloud;
   cloud.reserve (mesh.vertices.size ());
   for (const auto &v : mesh.vertices)
-    cloud.push_back (pcl::PointXYZ (static_cast<float> (v.x ()), static_cast<float> (v.y ()),
-                                    static_cast<float> (v.z ())));
+    cloud.push_back (
+        pcl::PointXYZ (static_cast<float> (v.x ()), static_cast<float> (v.y ()), static_cast<float> (v.z ())));
   pcl::PolygonMesh result;
   pcl::toPCLPointCloud2 (cloud, result.cloud);
   result.polygons.reserve (mesh.faces.size ());

@@ -98,8 +98,7 @@ skeletonSurface (const Skeleton &skeleton, double spacing);
   * grid of the given spacing covering \a box. The field must be positive on the box border.
   * The result is closed, manifold and wound so that normals point towards positive values. */
 TriangleMesh
-levelSetMesh (const std::function<double (const Eigen::Vector3d &)> &field,
-              const Eigen::AlignedBox3d &box,
+levelSetMesh (const std::function<double (const Eigen::Vector3d &)> &field, const Eigen::AlignedBox3d &box,
               double spacing);
 
 /** Move the mesh centroid to the origin, then rotate it at random, scale it by a factor drawn

@@ -18,10 +18,10 @@ namespace isomatch
 {
 namespace
 {
+using Eigen::Vector3d;
 using synthetic::Random;
 using synthetic::Skeleton;
 using synthetic::TriangleMesh;
-using Eigen::Vector3d;
 
 constexpr double pi = 3.141592653589793238463;
 constexpr int pose_attempts = 200;
@@ -64,10 +64,7 @@ private:
 /** Member 0 is the neutral pose; the others are random poses whose parts keep \a gap apart,
   * drawn until one does (the neutral pose if none of pose_attempts does). */
 Skeleton
-posedSkeleton (const std::function<Skeleton (PoseAngles &)> &build,
-               int member,
-               Random &random,
-               double gap)
+posedSkeleton (const std::function<Skeleton (PoseAngles &)> &build, int member, Random &random, double gap)
 {
   if (member > 0)
     for (int attempt = 0; attempt < pose_attempts; ++attempt)
@@ -155,8 +152,8 @@ makeTube (int member, int members, int resolution, Random &random)
     {
       const double arc_radius = length / bend;
       const double angle = s / arc_radius;
-      chain.push_back (skeleton.addJoint (
-          Vector3d (arc_radius * std::sin (angle), arc_radius * (1.0 - std::cos (angle)), 0.0)));
+      chain.push_back (
+          skeleton.addJoint (Vector3d (arc_radius * std::sin (angle), arc_radius * (1.0 - std::cos (angle)), 0.0)));
     }
   }
   skeleton.addLimb (chain, radius);
@@ -190,8 +187,7 @@ makeStar (int member, int /*members*/, int resolution, Random &random)
     }
     return skeleton;
   };
-  return synthetic::skeletonSurface (posedSkeleton (build, member, random, 0.06),
-                                     0.028 / resolution);
+  return synthetic::skeletonSurface (posedSkeleton (build, member, random, 0.06), 0.028 / resolution);
 }
 
 /** figure: a humanoid 1.9 tall of capsules (torso, head, arms, legs); the pose bends the
@@ -206,9 +202,8 @@ makeFigure (int member, int /*members*/, int resolution, Random &random)
     const double spine_bend = angle (0.0, -15.0, 35.0);
     const double spine_lean = angle (0.0, -20.0, 20.0);
     const double spine_twist = angle (0.0, -30.0, 30.0);
-    const Eigen::Matrix3d waist_frame = rotationX (0.5 * spine_bend) *
-                                        rotationZ (0.5 * spine_lean) *
-                                        rotationY (0.5 * spine_twist);
+    const Eigen::Matrix3d waist_frame =
+        rotationX (0.5 * spine_bend) * rotationZ (0.5 * spine_lean) * rotationY (0.5 * spine_twist);
     const Eigen::Matrix3d chest_frame = waist_frame * waist_frame;
     const int pelvis = skeleton.addJoint (Vector3d (0.0, 0.95, 0.0));
     const int waist = skeleton.addJoint (pelvis, waist_frame * Vector3d (0.0, 0.26, 0.0));
@@ -228,10 +223,8 @@ makeFigure (int member, int /*members*/, int resolution, Random &random)
       const double arm_abduction = angle (40.0, 35.0, 150.0);
       const double elbow_turn = angle (0.0, -90.0, 90.0);
       const double elbow_bend = angle (15.0, 0.0, 110.0);
-      const int shoulder =
-          skeleton.addJoint (chest, chest_frame * Vector3d (side * 0.26, -0.03, 0.0));
-      const Eigen::Matrix3d upper_arm =
-          chest_frame * rotationX (arm_flexion) * rotationZ (side * arm_abduction);
+      const int shoulder = skeleton.addJoint (chest, chest_frame * Vector3d (side * 0.26, -0.03, 0.0));
+      const Eigen::Matrix3d upper_arm = chest_frame * rotationX (arm_flexion) * rotationZ (side * arm_abduction);
       const int elbow = skeleton.addJoint (shoulder, 0.3 * (upper_arm * down));
       const Eigen::Matrix3d forearm = upper_arm * rotationY (elbow_turn) * rotationX (elbow_bend);
       const int wrist = skeleton.addJoint (elbow, 0.28 * (forearm * down));
@@ -249,8 +242,7 @@ makeFigure (int member, int /*members*/, int resolution, Random &random)
     }
     return skeleton;
   };
-  return synthetic::skeletonSurface (posedSkeleton (build, member, random, 0.05),
-                                     0.026 / resolution);
+  return synthetic::skeletonSurface (posedSkeleton (build, member, random, 0.05), 0.026 / resolution);
 }
 
 /** quadruped: a four-legged animal of capsules (body, neck, head, legs, tail); the pose bends
@@ -304,17 +296,14 @@ makeQuadruped (int member, int /*members*/, int resolution, Random &random)
     const double tail_raise = angle (35.0, -20.0, 70.0);
     const double tail_curl_turn = angle (0.0, -40.0, 40.0);
     const double tail_curl_raise = angle (0.0, -40.0, 40.0);
-    const Eigen::Matrix3d tail_root =
-        back_frame * rotationY (tail_turn) * rotationZ (-tail_raise);
+    const Eigen::Matrix3d tail_root = back_frame * rotationY (tail_turn) * rotationZ (-tail_raise);
     const int tail_middle = skeleton.addJoint (back, tail_root * Vector3d (-0.28, 0.0, 0.0));
-    const Eigen::Matrix3d tail_tip =
-        tail_root * rotationY (tail_curl_turn) * rotationZ (-tail_curl_raise);
+    const Eigen::Matrix3d tail_tip = tail_root * rotationY (tail_curl_turn) * rotationZ (-tail_curl_raise);
     const int tail_end = skeleton.addJoint (tail_middle, tail_tip * Vector3d (-0.28, 0.0, 0.0));
     skeleton.addLimb ({back, tail_middle, tail_end}, 0.055);
     return skeleton;
   };
-  return synthetic::skeletonSurface (posedSkeleton (build, member, random, 0.05),
-                                     0.027 / resolution);
+  return synthetic::skeletonSurface (posedSkeleton (build, member, random, 0.05), 0.027 / resolution);
 }
 
 struct ShapeClass
@@ -323,9 +312,8 @@ struct ShapeClass
   TriangleMesh (*make) (int member, int members, int resolution, Random &random);
 };
 
-const ShapeClass shape_classes[] = {{"sheet", makeSheet},   {"strip", makeStrip},
-                                    {"tube", makeTube},     {"star", makeStar},
-                                    {"figure", makeFigure}, {"quadruped", makeQuadruped}};
+const ShapeClass shape_classes[] = {{"sheet", makeSheet}, {"strip", makeStrip},   {"tube", makeTube},
+                                    {"star", makeStar},   {"figure", makeFigure}, {"quadruped", makeQuadruped}};
 } // namespace
 
 std::vector<SyntheticShape>
@@ -346,11 +334,10 @@ makeSyntheticCollection (const SyntheticCollectionOptions &options)
     {
       // One random stream per (seed, class, member): a member does not depend on the others.
       Random random (options.seed, stream, static_cast<unsigned> (member));
-      TriangleMesh mesh =
-          shape_class.make (member, options.members_per_class, options.resolution, random);
+      TriangleMesh mesh = shape_class.make (member, options.members_per_class, options.resolution, random);
       synthetic::placeAtRandom (mesh, random);
-      shapes.push_back ({shape_class.name + std::to_string (member), shape_class.name,
-                         synthetic::toPolygonMesh (mesh)});
+      shapes.push_back (
+          {shape_class.name + std::to_string (member), shape_class.name, synthetic::toPolygonMesh (mesh)});
     }
     ++stream;
   }
@@ -358,17 +345,15 @@ makeSyntheticCollection (const SyntheticCollectionOptions &options)
 }
 
 bool
-writeSyntheticCollection (const std::vector<SyntheticShape> &shapes,
-                          const std::string &folder,
-                          std::string &error)
+writeSyntheticCollection (const std::vector<SyntheticShape> &shapes, const std::string &folder, std::string &error)
 {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories (folder, ec);
   if (ec || !fs::is_directory (folder))
   {
-    error = "cannot create folder '" + folder + "'" + (ec ? ": " + ec.message () : "") +
-            "; choose another output folder";
+    error =
+        "cannot create folder '" + folder + "'" + (ec ? ": " + ec.message () : "") + "; choose another output folder";
     return false;
   }
   for (const auto &shape : shapes)

@@ -77,7 +77,7 @@ TEST (DescribeCollection, MethodsBuiltOnOneSignatureComputeItOnce)
     EXPECT_TRUE (sameBits (from_record, own)) << second_name;
     if (second_name == std::string ("fps_area"))
     {
-      EXPECT_TRUE (sameBits (own.topRows (own.rows () - 1), first_descriptor));  // the signature, then the area
+      EXPECT_TRUE (sameBits (own.topRows (own.rows () - 1), first_descriptor)); // the signature, then the area
     }
 
     for (auto &recorded : *shared.computed)
@@ -105,15 +105,15 @@ TEST (DescribeCollection, SharedSignaturesGiveEachMethodsOwnDescriptors)
   ASSERT_TRUE (fps_area && fps);
 
   pcl::isomatch::CollectionDescriptors both, fps_alone, fps_area_alone;
-  ASSERT_TRUE (pcl::isomatch::describeCollection (entries, {fps_area, fps}, options, (folder / "both").string (), 1,
-                                                  {}, {}, both, error))
+  ASSERT_TRUE (pcl::isomatch::describeCollection (entries, {fps_area, fps}, options, (folder / "both").string (), 1, {},
+                                                  {}, both, error))
       << error;
   EXPECT_EQ (both.computed, 4u);
   ASSERT_TRUE (pcl::isomatch::describeCollection (entries, {fps}, options, (folder / "fps").string (), 1, {}, {},
                                                   fps_alone, error))
       << error;
-  ASSERT_TRUE (pcl::isomatch::describeCollection (entries, {fps_area}, options, (folder / "fps_area").string (), 1,
-                                                  {}, {}, fps_area_alone, error))
+  ASSERT_TRUE (pcl::isomatch::describeCollection (entries, {fps_area}, options, (folder / "fps_area").string (), 1, {},
+                                                  {}, fps_area_alone, error))
       << error;
   for (std::size_t s = 0; s < entries.size (); ++s)
   {
@@ -144,7 +144,7 @@ TEST (DescribeCollection, MeshAreasReachTheSizeMethods)
     EXPECT_EQ (result.computed, expected_computed);
     ASSERT_EQ (result.descriptors.size (), 1u);
     ASSERT_EQ (result.descriptors[0].size (), 2u);
-    EXPECT_EQ (result.descriptors[0][0] (0, 0), 1.f);
-    EXPECT_EQ (result.descriptors[0][1] (0, 0), 9.f);
+    EXPECT_EQ (result.descriptors[0][0](0, 0), 1.f);
+    EXPECT_EQ (result.descriptors[0][1](0, 0), 9.f);
   }
 }

@@ -144,7 +144,7 @@ TEST (DepthImageDescriptor, SphereImagesMatchTheHemisphereDepth)
       for (int c = 0; c < n; ++c)
       {
         const float a = pixelCentre (c, n), b = pixelCentre (r, n), rho2 = a * a + b * b;
-        const float value = images[view] (r, c);
+        const float value = images[view](r, c);
         if (rho2 < 0.6f)
         {
           const double error = std::fabs (value - 0.5f * (1.f + std::sqrt (1.f - rho2)));
@@ -238,7 +238,8 @@ TEST (DepthImageDescriptor, RefusesTooFewPointsAndBadSettings)
   pcl::isomatch::DepthImageParameters tiny;
   tiny.image_size = 8; // below 2k + 1 = 17
   error.clear ();
-  EXPECT_FALSE (pcl::isomatch::computeDepthImageDescriptor (*sampled_surfaces::sampleSphere (100, 1), tiny, descriptor, error));
+  EXPECT_FALSE (
+      pcl::isomatch::computeDepthImageDescriptor (*sampled_surfaces::sampleSphere (100, 1), tiny, descriptor, error));
   EXPECT_FALSE (error.empty ());
 }
 

@@ -74,8 +74,7 @@ TEST (DissimilarityMatrix, EachEntryIsTheMatchOfItsPair)
     {
       pcl::isomatch::SignatureMatch match;
       ASSERT_TRUE (pcl::isomatch::matchSignatures (signatures[static_cast<std::size_t> (i)],
-                                                   signatures[static_cast<std::size_t> (j)],
-                                                   match, error))
+                                                   signatures[static_cast<std::size_t> (j)], match, error))
           << error;
       EXPECT_EQ (dissimilarity (i, j), match.dissimilarity) << i << ", " << j;
       EXPECT_EQ (dissimilarity (j, i), dissimilarity (i, j));
@@ -116,8 +115,7 @@ TEST (DissimilarityMatrix, SavedCsvReadsBackExactly)
   std::string error;
   ASSERT_TRUE (computeDissimilarityMatrix (signatures, 2, dissimilarity, error)) << error;
   const std::vector<std::string> names = {"cat0", "cat1", "dog0", "dog1"};
-  const std::string path =
-      (pcl::isomatch::test::temporaryFolder ("dissimilarity") / "dissimilarity.csv").string ();
+  const std::string path = (pcl::isomatch::test::temporaryFolder ("dissimilarity") / "dissimilarity.csv").string ();
   ASSERT_TRUE (pcl::isomatch::saveDissimilarityMatrix (path, dissimilarity, names, error)) << error;
 
   std::ifstream in (path);
@@ -134,8 +132,7 @@ TEST (DissimilarityMatrix, SavedCsvReadsBackExactly)
     for (std::size_t j = 0; j < names.size (); ++j)
     {
       ASSERT_TRUE (std::getline (fields, field, ','));
-      EXPECT_EQ (std::stod (field), dissimilarity (static_cast<Eigen::Index> (i),
-                                                   static_cast<Eigen::Index> (j)));
+      EXPECT_EQ (std::stod (field), dissimilarity (static_cast<Eigen::Index> (i), static_cast<Eigen::Index> (j)));
     }
   }
 

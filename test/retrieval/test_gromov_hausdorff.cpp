@@ -10,8 +10,8 @@
 #include <numeric>
 #include <random>
 
-using pcl::isomatch::RowMajorMatrixXf;
 using pcl::isomatch::PointCorrespondence;
+using pcl::isomatch::RowMajorMatrixXf;
 
 namespace
 {
@@ -64,7 +64,12 @@ double
 bruteForceGromovHausdorff (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y)
 {
   const int nx = static_cast<int> (x.rows ()), ny = static_cast<int> (y.rows ());
-  const auto power = [] (int base, int exponent) { int p = 1; while (exponent-- > 0) p *= base; return p; };
+  const auto power = [] (int base, int exponent) {
+    int p = 1;
+    while (exponent-- > 0)
+      p *= base;
+    return p;
+  };
   double best = std::numeric_limits<double>::infinity ();
   for (int f = 0; f < power (ny, nx); ++f)
     for (int g = 0; g < power (nx, ny); ++g)

@@ -47,10 +47,7 @@ TEST (ClassFromFileName, StripsFolderExtensionAndTrailingDigits)
 TEST (RankByDissimilarity, ExcludesQueryAndBreaksTiesByIndex)
 {
   Eigen::MatrixXd d (4, 4);
-  d << 0.0, 0.5, 0.2, 0.2,
-       0.5, 9.0, 0.1, 0.3,
-       0.2, 0.1, 0.0, 0.7,
-       0.2, 0.3, 0.7, 0.0;
+  d << 0.0, 0.5, 0.2, 0.2, 0.5, 9.0, 0.1, 0.3, 0.2, 0.1, 0.0, 0.7, 0.2, 0.3, 0.7, 0.0;
   EXPECT_EQ (rankByDissimilarity (d, 0), (std::vector<int>{2, 3, 1}));
   // The diagonal entry 9 must not place the query anywhere.
   EXPECT_EQ (rankByDissimilarity (d, 1), (std::vector<int>{2, 3, 0}));
@@ -147,8 +144,7 @@ TEST (EvaluateRetrieval, AveragePrecisionAndInterpolatedCurveOverFourRelevant)
   EXPECT_DOUBLE_EQ (s.per_class.at ("b").p100, 1.0);
 
   // Interpolated: max precision at recall ≥ r. r ≤ 0.25 → 1; 0.25 < r ≤ 0.75 → 3/4; else 2/3.
-  const double query0_curve[] = {1.0, 1.0, 0.75, 0.75, 0.75, 0.75, 0.75,
-                                 2.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0};
+  const double query0_curve[] = {1.0, 1.0, 0.75, 0.75, 0.75, 0.75, 0.75, 2.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0};
   for (int level = 0; level < 10; ++level)
     EXPECT_DOUBLE_EQ (s.precision[level], (query0_curve[level] + 6.0) / 7.0) << level;
 }
@@ -157,9 +153,7 @@ TEST (EvaluateRetrieval, SingleMemberClassesAreExcluded)
 {
   const std::vector<std::string> labels{"a", "a", "loner"};
   Eigen::MatrixXd d (3, 3);
-  d << 0.0, 0.5, 0.1,
-       0.5, 0.0, 0.9,
-       0.1, 0.9, 0.0;
+  d << 0.0, 0.5, 0.1, 0.5, 0.0, 0.9, 0.1, 0.9, 0.0;
   // Query 0 ranks loner, a1: relevant at rank 2. Query 1 is perfect. The loner is no query.
   const RetrievalScores s = evaluateOrFail (d, labels);
   EXPECT_EQ (s.evaluated_queries, 2);

@@ -145,7 +145,7 @@ TEST (RetrievalMethods, AreaMethodsAddTheLogSizeRatio)
   ASSERT_TRUE (area->describe (once, areas[0], error) && area->describe (doubled, areas[1], error)) << error;
   ASSERT_EQ (with_area[0].rows (), 17);
   EXPECT_TRUE (with_area[0].topRows (16) == plain[0]);
-  EXPECT_FLOAT_EQ (with_area[1] (16, 0), 4.f * with_area[0] (16, 0));
+  EXPECT_FLOAT_EQ (with_area[1](16, 0), 4.f * with_area[0](16, 0));
 
   Eigen::MatrixXd d_plain, d_area, d_size;
   ASSERT_TRUE (fps->dissimilarityMatrix (plain, 1, d_plain, error)) << error;

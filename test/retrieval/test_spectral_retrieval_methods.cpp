@@ -52,7 +52,8 @@ dissimilarities (const std::string &name, const std::vector<pcl::PolygonMesh> &m
 // Sheets 2 × 1 flat, rolled by 120° and by 240° (one class), and a 1.41 × 1.41 square (another).
 TEST (SpectralRetrievalMethods, RolledSheetsStayCloserToTheirFlatSheetThanASquareOfTheSameArea)
 {
-  const std::vector<pcl::PolygonMesh> meshes = {rolledSheet (2.0, 1.0, 0.0), rolledSheet (2.0, 1.0, 2.1), rolledSheet (2.0, 1.0, 4.2),
+  const std::vector<pcl::PolygonMesh> meshes = {rolledSheet (2.0, 1.0, 0.0), rolledSheet (2.0, 1.0, 2.1),
+                                                rolledSheet (2.0, 1.0, 4.2),
                                                 rolledSheet (std::sqrt (2.0), std::sqrt (2.0), 0.0)};
   for (const std::string name : {"spectral", "spectral_size", "hks", "shapedna", "shapedna_size", "shapedna20"})
   {

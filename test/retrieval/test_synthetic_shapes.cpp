@@ -47,8 +47,7 @@ toMesh (const pcl::PolygonMesh &polygon_mesh)
   for (const auto &polygon : polygon_mesh.polygons)
   {
     EXPECT_EQ (polygon.vertices.size (), 3u);
-    mesh.faces.push_back ({static_cast<int> (polygon.vertices[0]),
-                           static_cast<int> (polygon.vertices[1]),
+    mesh.faces.push_back ({static_cast<int> (polygon.vertices[0]), static_cast<int> (polygon.vertices[1]),
                            static_cast<int> (polygon.vertices[2])});
   }
   return mesh;
@@ -60,9 +59,7 @@ faceComponents (const Mesh &mesh)
 {
   std::vector<int> parent (mesh.vertices.size ());
   std::iota (parent.begin (), parent.end (), 0);
-  std::function<int (int)> find = [&] (int v) {
-    return parent[v] == v ? v : parent[v] = find (parent[v]);
-  };
+  std::function<int (int)> find = [&] (int v) { return parent[v] == v ? v : parent[v] = find (parent[v]); };
   for (const auto &f : mesh.faces)
   {
     parent[find (f[1])] = find (f[0]);
@@ -77,10 +74,10 @@ faceComponents (const Mesh &mesh)
 /** Edge statistics of a triangle mesh. */
 struct EdgeCounts
 {
-  int edges = 0;              ///< undirected
-  int boundary = 0;           ///< in one face
-  int non_manifold = 0;       ///< in three or more faces
-  int repeated_directed = 0;  ///< directed edges used twice: neighbours wound oppositely
+  int edges = 0;             ///< undirected
+  int boundary = 0;          ///< in one face
+  int non_manifold = 0;      ///< in three or more faces
+  int repeated_directed = 0; ///< directed edges used twice: neighbours wound oppositely
 };
 
 EdgeCounts
@@ -120,9 +117,7 @@ area (const Mesh &mesh)
 {
   double sum = 0.0;
   for (const auto &f : mesh.faces)
-    sum += 0.5 * (mesh.vertices[f[1]] - mesh.vertices[f[0]])
-                     .cross (mesh.vertices[f[2]] - mesh.vertices[f[0]])
-                     .norm ();
+    sum += 0.5 * (mesh.vertices[f[1]] - mesh.vertices[f[0]]).cross (mesh.vertices[f[2]] - mesh.vertices[f[0]]).norm ();
   return sum;
 }
 
@@ -172,8 +167,8 @@ countTouchingPlaces (const Mesh &mesh, double radius, double factor, int stride)
     }
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>> ();
   for (const auto &v : mesh.vertices)
-    cloud->push_back (pcl::PointXYZ (static_cast<float> (v.x ()), static_cast<float> (v.y ()),
-                                     static_cast<float> (v.z ())));
+    cloud->push_back (
+        pcl::PointXYZ (static_cast<float> (v.x ()), static_cast<float> (v.y ()), static_cast<float> (v.z ())));
   pcl::KdTreeFLANN<pcl::PointXYZ> tree;
   tree.setInputCloud (cloud);
 
@@ -313,8 +308,7 @@ TEST_F (SyntheticCollection, EveryMeshIsOneOrientedManifoldComponentOfTheRightTo
     const EdgeCounts edges = countEdges (mesh);
     EXPECT_EQ (edges.non_manifold, 0);
     EXPECT_EQ (edges.repeated_directed, 0); // consistent winding
-    const int euler = static_cast<int> (mesh.vertices.size ()) - edges.edges +
-                      static_cast<int> (mesh.faces.size ());
+    const int euler = static_cast<int> (mesh.vertices.size ()) - edges.edges + static_cast<int> (mesh.faces.size ());
     if (isOpenSheet (shape))
     {
       EXPECT_GT (edges.boundary, 0);
@@ -323,8 +317,8 @@ TEST_F (SyntheticCollection, EveryMeshIsOneOrientedManifoldComponentOfTheRightTo
     else
     {
       EXPECT_EQ (edges.boundary, 0);
-      EXPECT_EQ (euler, 2);                    // a sphere: no handle where parts merged
-      EXPECT_GT (signedVolume (mesh), 0.0);    // normals point outwards
+      EXPECT_EQ (euler, 2);                 // a sphere: no handle where parts merged
+      EXPECT_GT (signedVolume (mesh), 0.0); // normals point outwards
     }
   }
 }
@@ -392,8 +386,7 @@ TEST_F (SyntheticCollection, SheetAndStripBendingKeepsEveryEdgeLengthUpToTheScal
       // become chords, would be off by up to 1e-4.
       EXPECT_LT (worst, 5e-5);
     }
-    EXPECT_GT (*std::max_element (scales.begin (), scales.end ()) /
-                   *std::min_element (scales.begin (), scales.end ()),
+    EXPECT_GT (*std::max_element (scales.begin (), scales.end ()) / *std::min_element (scales.begin (), scales.end ()),
                1.01)
         << "members should be scaled differently";
   }
@@ -410,8 +403,7 @@ TEST_F (SyntheticCollection, BentTubesKeepTheCapsuleVolumeAndArea)
   for (const auto *member : membersOf ("tube"))
   {
     const Mesh mesh = toMesh (member->mesh);
-    EXPECT_NEAR (signedVolume (mesh) / std::pow (area (mesh), 1.5), expected, 0.03 * expected)
-        << member->name;
+    EXPECT_NEAR (signedVolume (mesh) / std::pow (area (mesh), 1.5), expected, 0.03 * expected) << member->name;
   }
 }
 
@@ -444,8 +436,7 @@ TEST (SyntheticShapes, ResolutionMultipliesTheDensity)
   ASSERT_EQ (coarse.size (), fine.size ());
   for (std::size_t i = 0; i < coarse.size (); ++i)
   {
-    const double ratio =
-        static_cast<double> (fine[i].mesh.cloud.width) / coarse[i].mesh.cloud.width;
+    const double ratio = static_cast<double> (fine[i].mesh.cloud.width) / coarse[i].mesh.cloud.width;
     EXPECT_GT (ratio, 3.0) << coarse[i].name;
     EXPECT_LT (ratio, 5.0) << coarse[i].name;
   }

@@ -15,8 +15,16 @@ struct Arguments
     for (auto &word : storage)
       pointers.push_back (word.data ());
   }
-  int argc () const { return static_cast<int> (pointers.size ()); }
-  char **argv () { return pointers.data (); }
+  int
+  argc () const
+  {
+    return static_cast<int> (pointers.size ());
+  }
+  char **
+  argv ()
+  {
+    return pointers.data ();
+  }
   std::vector<std::string> storage;
   std::vector<char *> pointers;
 };

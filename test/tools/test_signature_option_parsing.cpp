@@ -19,8 +19,16 @@ struct Arguments
     for (auto &word : storage)
       pointers.push_back (word.data ());
   }
-  int argc () const { return static_cast<int> (pointers.size ()); }
-  char **argv () { return pointers.data (); }
+  int
+  argc () const
+  {
+    return static_cast<int> (pointers.size ());
+  }
+  char **
+  argv ()
+  {
+    return pointers.data ();
+  }
   std::vector<std::string> storage;
   std::vector<char *> pointers;
 };
@@ -62,8 +70,8 @@ TEST (SignatureOptions, RangeLocalBinsAndGraphPoints)
 {
   SignatureOptions options;
   std::string error;
-  ASSERT_TRUE (parse ({"-variant", "surface", "-range", "max", "-local_bins", "8", "-graph_points", "100000"}, options,
-                      error))
+  ASSERT_TRUE (
+      parse ({"-variant", "surface", "-range", "max", "-local_bins", "8", "-graph_points", "100000"}, options, error))
       << error;
   EXPECT_EQ (options.signature.histogram_source, HistogramSource::SURFACE);
   EXPECT_EQ (options.signature.histogram_range, HistogramRange::MAXIMUM);
@@ -77,22 +85,21 @@ TEST (SignatureOptions, RangeLocalBinsAndGraphPoints)
 TEST (SignatureOptions, EveryParameterReachesTheDescription)
 {
   // The description keys cached results: two settings that differ anywhere must differ in it.
-  const std::vector<std::vector<std::string>> settings = {
-      {},
-      {"-variant", "paper"},
-      {"-range", "max"},
-      {"-local_bins", "4"},
-      {"-centrality", "3"},
-      {"-spectrum", "8"},
-      {"-graph_points", "50000"},
-      {"-samples", "20000"},
-      {"-n", "128"},
-      {"-bins", "8"},
-      {"-k", "5"},
-      {"-angle", "45"},
-      {"-sampling", "us"},
-      {"-seed", "3"},
-      {"-normal_k", "12"}};
+  const std::vector<std::vector<std::string>> settings = {{},
+                                                          {"-variant", "paper"},
+                                                          {"-range", "max"},
+                                                          {"-local_bins", "4"},
+                                                          {"-centrality", "3"},
+                                                          {"-spectrum", "8"},
+                                                          {"-graph_points", "50000"},
+                                                          {"-samples", "20000"},
+                                                          {"-n", "128"},
+                                                          {"-bins", "8"},
+                                                          {"-k", "5"},
+                                                          {"-angle", "45"},
+                                                          {"-sampling", "us"},
+                                                          {"-seed", "3"},
+                                                          {"-normal_k", "12"}};
   std::vector<std::string> descriptions;
   for (const auto &words : settings)
   {
@@ -108,10 +115,13 @@ TEST (SignatureOptions, EveryParameterReachesTheDescription)
 
 TEST (SignatureOptions, RefusesBadValuesInOneLine)
 {
-  const std::vector<std::vector<std::string>> refused = {
-      {"-variant", "exact"},      {"-range", "median"},   {"-local_bins", "-1"}, {"-variant", "paper", "-local_bins", "4"},
-      {"-graph_points", "100"}, {"-variant", "paper", "-centrality", "3"},
-      {"-variant", "paper", "-spectrum", "4"}};
+  const std::vector<std::vector<std::string>> refused = {{"-variant", "exact"},
+                                                         {"-range", "median"},
+                                                         {"-local_bins", "-1"},
+                                                         {"-variant", "paper", "-local_bins", "4"},
+                                                         {"-graph_points", "100"},
+                                                         {"-variant", "paper", "-centrality", "3"},
+                                                         {"-variant", "paper", "-spectrum", "4"}};
   for (const auto &words : refused)
   {
     SignatureOptions options;
@@ -145,8 +155,8 @@ TEST (SignatureOptions, ParsedOptionsDefaultToTheSpectralMethodWithItsOwnReferen
 
   const char *bins_with_spectral[] = {"app", "-bins", "8"};
   SignatureOptions refused;
-  EXPECT_FALSE (parseSignatureOptions (3, const_cast<char **> (bins_with_spectral), refused, error,
-                                       MethodOption::ACCEPTED));
+  EXPECT_FALSE (
+      parseSignatureOptions (3, const_cast<char **> (bins_with_spectral), refused, error, MethodOption::ACCEPTED));
   EXPECT_EQ (error, "option -bins shapes the GDM signature only; give it with -method gdm or paper");
   // The retrieval app has no -method: there -bins shapes its GDM methods.
   EXPECT_TRUE (parseSignatureOptions (3, const_cast<char **> (bins_with_spectral), refused, error)) << error;

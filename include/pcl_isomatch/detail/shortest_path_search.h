@@ -26,23 +26,23 @@ namespace isomatch
   */
 class ShortestPathSearch
 {
-  public:
-    using Index = GeodesicGraph::Index;
+public:
+  using Index = GeodesicGraph::Index;
 
-    /** \brief Prepare runs on \a graph.
+  /** \brief Prepare runs on \a graph.
       * \param[in] graph the graph; it must outlive this object
       */
-    explicit ShortestPathSearch (const GeodesicGraph &graph);
+  explicit ShortestPathSearch (const GeodesicGraph &graph);
 
-    /** \brief Distances from one vertex to all.
+  /** \brief Distances from one vertex to all.
       * \param[in] source the start vertex
       * \param[out] distances resized to the number of vertices; +inf where \a source cannot reach
       * \return false (after a PCL_ERROR, \a distances untouched) if \a source is not a vertex
       */
-    bool
-    distancesFrom (Index source, std::vector<float> &distances);
+  bool
+  distancesFrom (Index source, std::vector<float> &distances);
 
-    /** \brief Lower a distance field by one more source: field[v] becomes
+  /** \brief Lower a distance field by one more source: field[v] becomes
       * min (field[v], d (source, v)), bit for bit as from a full run and a minimum.
       *
       * The run enters only vertices that \a source reaches strictly closer than the field says,
@@ -55,10 +55,10 @@ class ShortestPathSearch
       * \return the number of vertices lowered; 0 (after a PCL_ERROR, \a field untouched) if
       * \a source is not a vertex or the field has the wrong size
       */
-    std::size_t
-    lowerDistanceField (Index source, std::vector<float> &field);
+  std::size_t
+  lowerDistanceField (Index source, std::vector<float> &field);
 
-    /** \brief Distances from one vertex to a few: the run stops as soon as every target is
+  /** \brief Distances from one vertex to a few: the run stops as soon as every target is
       * settled, so near targets cost less than a full run.
       * \param[in] source the start vertex
       * \param[in] targets the vertices whose distances are wanted (repeats allowed)
@@ -66,25 +66,26 @@ class ShortestPathSearch
       * \return false (after a PCL_ERROR, \a distances untouched) if \a source or a target is
       * not a vertex
       */
-    bool
-    distancesTo (Index source, const std::vector<Index> &targets, std::vector<float> &distances);
+  bool
+  distancesTo (Index source, const std::vector<Index> &targets, std::vector<float> &distances);
 
-  private:
-    /** \brief Settle vertices from \a source in order of distance, on \a labels (the tentative
+private:
+  /** \brief Settle vertices from \a source in order of distance, on \a labels (the tentative
       * distances, initialised by the caller), until the queue is empty or \a settled (v)
       * returns true; return the number of vertices settled. */
-    template <typename SettledCallback> std::size_t
-    run (Index source, float *labels, SettledCallback &&settled);
+  template <typename SettledCallback>
+  std::size_t
+  run (Index source, float *labels, SettledCallback &&settled);
 
-    bool
-    checkVertex (Index vertex, const char *method) const;
+  bool
+  checkVertex (Index vertex, const char *method) const;
 
-    const GeodesicGraph &graph_;
-    shortest_path_detail::IndexedHeap queue_;
-    /** Tentative distances of distancesTo. */
-    std::vector<float> labels_;
-    /** Marks the targets of distancesTo. */
-    std::vector<std::uint8_t> is_target_;
+  const GeodesicGraph &graph_;
+  shortest_path_detail::IndexedHeap queue_;
+  /** Tentative distances of distancesTo. */
+  std::vector<float> labels_;
+  /** Marks the targets of distancesTo. */
+  std::vector<std::uint8_t> is_target_;
 };
 } // namespace isomatch
 } // namespace pcl

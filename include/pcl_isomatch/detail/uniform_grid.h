@@ -27,104 +27,104 @@ namespace isomatch
   */
 class UniformGrid
 {
-  public:
-    using Index = std::uint32_t;
-    static constexpr Index kNone = std::numeric_limits<Index>::max ();
+public:
+  using Index = std::uint32_t;
+  static constexpr Index kNone = std::numeric_limits<Index>::max ();
 
-    /** \brief An empty grid. */
-    UniformGrid () = default;
+  /** \brief An empty grid. */
+  UniformGrid () = default;
 
-    /** \brief Sort points into cells.
+  /** \brief Sort points into cells.
       * \param[in] points finite positions (the grid keeps a copy and refers to them by their
       * position here)
       * \param[in] cell_size the side of the cells, positive and finite
       */
-    UniformGrid (const std::vector<Eigen::Vector3f> &points, double cell_size);
+  UniformGrid (const std::vector<Eigen::Vector3f> &points, double cell_size);
 
-    /** \brief Sort points into cells of a size that puts about \a points_per_cell points in a
+  /** \brief Sort points into cells of a size that puts about \a points_per_cell points in a
       * non-empty cell (the size is found by three trial counts of the non-empty cells).
       * \param[in] points finite positions, at least one
       * \param[in] points_per_cell the aim, positive
       */
-    static UniformGrid
-    forSurface (const std::vector<Eigen::Vector3f> &points, double points_per_cell);
+  static UniformGrid
+  forSurface (const std::vector<Eigen::Vector3f> &points, double points_per_cell);
 
-    /** \brief The squared distance from \a a to \a b, as a k-d tree computes it. */
-    static float
-    squaredDistance (const Eigen::Vector3f &a, const Eigen::Vector3f &b)
-    {
-      const float dx = a.x () - b.x (), dy = a.y () - b.y (), dz = a.z () - b.z ();
-      float sum = dx * dx;
-      sum += dy * dy;
-      sum += dz * dz;
-      return sum;
-    }
+  /** \brief The squared distance from \a a to \a b, as a k-d tree computes it. */
+  static float
+  squaredDistance (const Eigen::Vector3f &a, const Eigen::Vector3f &b)
+  {
+    const float dx = a.x () - b.x (), dy = a.y () - b.y (), dz = a.z () - b.z ();
+    float sum = dx * dx;
+    sum += dy * dy;
+    sum += dz * dz;
+    return sum;
+  }
 
-    /** \brief The number of non-empty cells. */
-    std::size_t
-    getNumberOfCells () const
-    {
-      return cell_keys_.size ();
-    }
+  /** \brief The number of non-empty cells. */
+  std::size_t
+  getNumberOfCells () const
+  {
+    return cell_keys_.size ();
+  }
 
-    /** \brief The side of the cells. */
-    double
-    getCellSize () const
-    {
-      return cell_size_;
-    }
+  /** \brief The side of the cells. */
+  double
+  getCellSize () const
+  {
+    return cell_size_;
+  }
 
-    /** \brief The cell of point \a point. */
-    Index
-    cellOf (Index point) const
-    {
-      return cell_of_[point];
-    }
+  /** \brief The cell of point \a point. */
+  Index
+  cellOf (Index point) const
+  {
+    return cell_of_[point];
+  }
 
-    /** \brief The points of cell \a cell, in increasing order: [pointsBegin (cell), pointsEnd (cell)). */
-    const Index *
-    pointsBegin (Index cell) const
-    {
-      return sorted_points_.data () + point_offsets_[cell];
-    }
+  /** \brief The points of cell \a cell, in increasing order: [pointsBegin (cell), pointsEnd (cell)). */
+  const Index *
+  pointsBegin (Index cell) const
+  {
+    return sorted_points_.data () + point_offsets_[cell];
+  }
 
-    /** \brief One past the last point of cell \a cell. */
-    const Index *
-    pointsEnd (Index cell) const
-    {
-      return sorted_points_.data () + point_offsets_[cell + 1];
-    }
+  /** \brief One past the last point of cell \a cell. */
+  const Index *
+  pointsEnd (Index cell) const
+  {
+    return sorted_points_.data () + point_offsets_[cell + 1];
+  }
 
-    /** \brief The non-empty cells touching cell \a cell, itself included. */
-    const Index *
-    touchingBegin (Index cell) const
-    {
-      return touching_.data () + touching_offsets_[cell];
-    }
+  /** \brief The non-empty cells touching cell \a cell, itself included. */
+  const Index *
+  touchingBegin (Index cell) const
+  {
+    return touching_.data () + touching_offsets_[cell];
+  }
 
-    /** \brief One past the last cell touching cell \a cell. */
-    const Index *
-    touchingEnd (Index cell) const
-    {
-      return touching_.data () + touching_offsets_[cell + 1];
-    }
+  /** \brief One past the last cell touching cell \a cell. */
+  const Index *
+  touchingEnd (Index cell) const
+  {
+    return touching_.data () + touching_offsets_[cell + 1];
+  }
 
-    /** \brief A radius around \a position within which every point lies in a cell touching
+  /** \brief A radius around \a position within which every point lies in a cell touching
       * the cell \a position falls in: the cell size plus the distance to that cell's nearest
       * face, a little reduced against round-off. */
-    double
-    coveredRadius (const Eigen::Vector3f &position) const;
+  double
+  coveredRadius (const Eigen::Vector3f &position) const;
 
-    /** \brief The non-empty cells meeting the cube of half side \a radius around
+  /** \brief The non-empty cells meeting the cube of half side \a radius around
       * \a position: every point within \a radius of \a position lies in one of them.
       * \param[in] position the centre of the query
       * \param[in] radius the half side, non-negative
       * \param[out] cells the cells, in no particular order
       */
-    void
-    cellsNear (const Eigen::Vector3f &position, double radius, std::vector<Index> &cells) const;
+  void
+  cellsNear (const Eigen::Vector3f &position, double radius, std::vector<Index> &cells) const;
 
-    /** \brief The squared distance from point \a point to its \a count-th nearest point,
+  /** \brief The squared distance from point \a point to its \a count-th nearest point,
       * itself included (count 1 gives 0): the (count)-th smallest of the squared distances to
       * all points; +inf if there are fewer points.
       * \param[in] point a point of the grid
@@ -132,10 +132,10 @@ class UniformGrid
       * \param[in,out] cells scratch space for the cells searched
       * \param[in,out] nearest scratch space for the smallest squared distances
       */
-    float
-    nearestSquaredDistance (Index point, std::size_t count, std::vector<Index> &cells, std::vector<float> &nearest) const;
+  float
+  nearestSquaredDistance (Index point, std::size_t count, std::vector<Index> &cells, std::vector<float> &nearest) const;
 
-    /** \brief The points whose squared distance to point \a point is at most radius² (in
+  /** \brief The points whose squared distance to point \a point is at most radius² (in
       * float; itself included), in no particular order, with those squared distances.
       * \param[in] point a point of the grid
       * \param[in] radius the radius, non-negative
@@ -143,38 +143,37 @@ class UniformGrid
       * \param[out] squared_distances their squared distances
       * \param[in,out] cells scratch space for the cells searched
       */
-    void
-    radiusSearch (Index point, double radius, std::vector<Index> &neighbours, std::vector<float> &squared_distances,
-                  std::vector<Index> &cells) const;
+  void
+  radiusSearch (Index point, double radius, std::vector<Index> &neighbours, std::vector<float> &squared_distances,
+                std::vector<Index> &cells) const;
 
-  private:
-    using Key = std::uint64_t;
+private:
+  using Key = std::uint64_t;
 
+  /** \brief Integer cell coordinates of a position, clamped to the 21-bit range. */
+  void
+  coordinates (const Eigen::Vector3f &position, std::int64_t (&c)[3]) const;
 
-    /** \brief Integer cell coordinates of a position, clamped to the 21-bit range. */
-    void
-    coordinates (const Eigen::Vector3f &position, std::int64_t (&c)[3]) const;
+  static Key
+  pack (std::int64_t x, std::int64_t y, std::int64_t z);
 
-    static Key
-    pack (std::int64_t x, std::int64_t y, std::int64_t z);
+  /** \brief The cell with \a key, or kNone. */
+  Index
+  find (Key key) const;
 
-    /** \brief The cell with \a key, or kNone. */
-    Index
-    find (Key key) const;
-
-    std::vector<Eigen::Vector3f> points_;
-    double cell_size_ = 1.0;
-    Eigen::Vector3d origin_ = Eigen::Vector3d::Zero ();
-    std::vector<Index> cell_of_;
-    /** The points cell by cell, and their positions in that order (scanned contiguously). */
-    std::vector<Index> sorted_points_;
-    std::vector<Eigen::Vector3f> sorted_positions_;
-    std::vector<Index> point_offsets_;
-    std::vector<Key> cell_keys_;
-    std::vector<Index> touching_;
-    std::vector<Index> touching_offsets_;
-    /** Open addressing with linear probing: (key, cell) pairs, kEmptyKey where free. */
-    std::vector<std::pair<Key, Index>> table_;
+  std::vector<Eigen::Vector3f> points_;
+  double cell_size_ = 1.0;
+  Eigen::Vector3d origin_ = Eigen::Vector3d::Zero ();
+  std::vector<Index> cell_of_;
+  /** The points cell by cell, and their positions in that order (scanned contiguously). */
+  std::vector<Index> sorted_points_;
+  std::vector<Eigen::Vector3f> sorted_positions_;
+  std::vector<Index> point_offsets_;
+  std::vector<Key> cell_keys_;
+  std::vector<Index> touching_;
+  std::vector<Index> touching_offsets_;
+  /** Open addressing with linear probing: (key, cell) pairs, kEmptyKey where free. */
+  std::vector<std::pair<Key, Index>> table_;
 };
 } // namespace isomatch
 } // namespace pcl

@@ -84,7 +84,8 @@ upperFence (const std::vector<CandidateEdge> &edges, float factor)
 }
 } // namespace esig_detail
 
-template <typename PointInT, typename PointNT> bool
+template <typename PointInT, typename PointNT>
+bool
 ESIGEstimation<PointInT, PointNT>::checkParameters () const
 {
   if (!normals_)
@@ -114,7 +115,8 @@ ESIGEstimation<PointInT, PointNT>::checkParameters () const
   return true;
 }
 
-template <typename PointInT, typename PointNT> void
+template <typename PointInT, typename PointNT>
+void
 ESIGEstimation<PointInT, PointNT>::prepareSearch (const std::vector<bool> &searchable)
 {
   if (tree_)
@@ -142,7 +144,8 @@ ESIGEstimation<PointInT, PointNT>::prepareSearch (const std::vector<bool> &searc
   grid_ = UniformGrid::forSurface (positions, 8.0);
 }
 
-template <typename PointInT, typename PointNT> std::size_t
+template <typename PointInT, typename PointNT>
+std::size_t
 ESIGEstimation<PointInT, PointNT>::prepareVertices (std::vector<Eigen::Vector3f> &unit_normal,
                                                     std::vector<bool> &searchable, double &extent) const
 {
@@ -173,19 +176,20 @@ ESIGEstimation<PointInT, PointNT>::prepareVertices (std::vector<Eigen::Vector3f>
   return finite_points;
 }
 
-template <typename PointInT, typename PointNT> std::vector<float>
+template <typename PointInT, typename PointNT>
+std::vector<float>
 ESIGEstimation<PointInT, PointNT>::computeSphereRadii (const std::vector<bool> &searchable) const
 {
   // The k+1 nearest points include the point itself (or a copy at distance 0), so the largest
   // of them is the k-th nearest other point.
   const std::size_t n = indices_->size ();
   std::vector<float> radius (n, 0.f);
-#pragma omp parallel num_threads (threads_)
+#pragma omp parallel num_threads(threads_)
   {
     pcl::Indices neighbours;
     std::vector<float> squared_distances;
     std::vector<UniformGrid::Index> cells;
-#pragma omp for schedule (static)
+#pragma omp for schedule(static)
     for (std::ptrdiff_t v = 0; v < static_cast<std::ptrdiff_t> (n); ++v)
     {
       if (!searchable[v])
@@ -202,7 +206,8 @@ ESIGEstimation<PointInT, PointNT>::computeSphereRadii (const std::vector<bool> &
   return radius;
 }
 
-template <typename PointInT, typename PointNT> std::vector<esig_detail::CandidateEdge>
+template <typename PointInT, typename PointNT>
+std::vector<esig_detail::CandidateEdge>
 ESIGEstimation<PointInT, PointNT>::findIntersectingSpheres (const std::vector<Eigen::Vector3f> &unit_normal,
                                                             const std::vector<float> &radius) const
 {
@@ -235,7 +240,7 @@ ESIGEstimation<PointInT, PointNT>::findIntersectingSpheres (const std::vector<Ei
     return std::max (2.f * r * (1.f + 1e-4f), std::sqrt (std::numeric_limits<float>::min ()));
   };
   std::vector<std::vector<CandidateEdge>> block_edges (threads_);
-#pragma omp parallel num_threads (threads_)
+#pragma omp parallel num_threads(threads_)
   {
 #ifdef _OPENMP
     const std::size_t block = static_cast<std::size_t> (omp_get_thread_num ());
@@ -300,13 +305,13 @@ ESIGEstimation<PointInT, PointNT>::findIntersectingSpheres (const std::vector<Ei
   return candidates;
 }
 
-template <typename PointInT, typename PointNT> bool
+template <typename PointInT, typename PointNT>
+bool
 ESIGEstimation<PointInT, PointNT>::compute (GeodesicGraph &graph)
 {
   if (!pcl::PCLBase<PointInT>::initCompute ())
   {
-    PCL_ERROR ("[pcl::isomatch::%s::compute] no input cloud; call setInputCloud () first.\n",
-               getClassName ().c_str ());
+    PCL_ERROR ("[pcl::isomatch::%s::compute] no input cloud; call setInputCloud () first.\n", getClassName ().c_str ());
     return false;
   }
   if (indices_->empty ())

@@ -11,7 +11,8 @@ namespace pcl
 {
 namespace isomatch
 {
-template <typename PointInT, typename PointNT, typename PointOutT> void
+template <typename PointInT, typename PointNT, typename PointOutT>
+void
 GDMHistogramSignature<PointInT, PointNT, PointOutT>::compute (PointCloudOut &output)
 {
   // Like ESFEstimation: a global descriptor sizes the output itself (N points, not one per
@@ -31,12 +32,14 @@ GDMHistogramSignature<PointInT, PointNT, PointOutT>::compute (PointCloudOut &out
   pcl::Feature<PointInT, PointOutT>::deinitCompute ();
 }
 
-template <typename PointInT, typename PointNT, typename PointOutT> void
+template <typename PointInT, typename PointNT, typename PointOutT>
+void
 GDMHistogramSignature<PointInT, PointNT, PointOutT>::computeFeature (PointCloudOut &output)
 {
   if (surface_ != input_)
   {
-    PCL_ERROR ("[pcl::isomatch::%s::compute] a search surface other than the input is not supported; describe the surface itself with setInputCloud ().\n",
+    PCL_ERROR ("[pcl::isomatch::%s::compute] a search surface other than the input is not supported; describe the "
+               "surface itself with setInputCloud ().\n",
                getClassName ().c_str ());
     return;
   }
@@ -50,9 +53,8 @@ GDMHistogramSignature<PointInT, PointNT, PointOutT>::computeFeature (PointCloudO
   parameters.spectrum_values = 0;
   std::string error;
   SignatureResult result;
-  if (!computeSignatureStages<PointInT, PointNT> (input_, fake_indices_ ? pcl::IndicesConstPtr () : indices_,
-                                                  normals_, user_search_ ? tree_ : nullptr, parameters, result,
-                                                  error))
+  if (!computeSignatureStages<PointInT, PointNT> (input_, fake_indices_ ? pcl::IndicesConstPtr () : indices_, normals_,
+                                                  user_search_ ? tree_ : nullptr, parameters, result, error))
   {
     PCL_ERROR ("[pcl::isomatch::%s::compute] %s.\n", getClassName ().c_str (), error.c_str ());
     return;

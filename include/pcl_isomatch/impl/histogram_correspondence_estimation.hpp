@@ -11,16 +11,15 @@ namespace isomatch
 {
 template <typename PointT>
 bool
-HistogramCorrespondenceEstimation<PointT>::determineCorrespondences (
-    pcl::Correspondences &correspondences, double max_distance)
+HistogramCorrespondenceEstimation<PointT>::determineCorrespondences (pcl::Correspondences &correspondences,
+                                                                     double max_distance)
 {
   correspondences.clear ();
   dissimilarity_ = std::numeric_limits<double>::quiet_NaN ();
   if (!source_ || !target_)
   {
-    PCL_ERROR ("[pcl::isomatch::%s::determineCorrespondences] no input %s; call %s first\n",
-               getClassName ().c_str (), source_ ? "target" : "source",
-               source_ ? "setInputTarget" : "setInputSource");
+    PCL_ERROR ("[pcl::isomatch::%s::determineCorrespondences] no input %s; call %s first\n", getClassName ().c_str (),
+               source_ ? "target" : "source", source_ ? "setInputTarget" : "setInputSource");
     return (false);
   }
 
@@ -28,16 +27,14 @@ HistogramCorrespondenceEstimation<PointT>::determineCorrespondences (
   std::string error;
   if (!matchSignatures (toSignatureMatrix (*source_), toSignatureMatrix (*target_), match, error))
   {
-    PCL_ERROR ("[pcl::isomatch::%s::determineCorrespondences] %s\n", getClassName ().c_str (),
-               error.c_str ());
+    PCL_ERROR ("[pcl::isomatch::%s::determineCorrespondences] %s\n", getClassName ().c_str (), error.c_str ());
     return (false);
   }
 
   correspondences.reserve (match.assignment.size ());
   for (std::size_t i = 0; i < match.assignment.size (); ++i)
     if (match.costs[i] <= max_distance)
-      correspondences.emplace_back (static_cast<pcl::index_t> (i),
-                                    static_cast<pcl::index_t> (match.assignment[i]),
+      correspondences.emplace_back (static_cast<pcl::index_t> (i), static_cast<pcl::index_t> (match.assignment[i]),
                                     match.costs[i]);
   dissimilarity_ = match.dissimilarity;
   return (true);
@@ -45,8 +42,8 @@ HistogramCorrespondenceEstimation<PointT>::determineCorrespondences (
 
 template <typename PointT>
 bool
-HistogramCorrespondenceEstimation<PointT>::determineReciprocalCorrespondences (
-    pcl::Correspondences &correspondences, double max_distance)
+HistogramCorrespondenceEstimation<PointT>::determineReciprocalCorrespondences (pcl::Correspondences &correspondences,
+                                                                               double max_distance)
 {
   return (determineCorrespondences (correspondences, max_distance));
 }

@@ -15,7 +15,8 @@ namespace pcl
 {
 namespace isomatch
 {
-template <typename PointInT, typename PointOutT> bool
+template <typename PointInT, typename PointOutT>
+bool
 LaplaceBeltramiFeature<PointInT, PointOutT>::computeEigenpairs ()
 {
   if (eigenpairs_)
@@ -55,8 +56,8 @@ LaplaceBeltramiFeature<PointInT, PointOutT>::computeEigenpairs ()
       }
       if (normals->size () != surface.size ())
       {
-        PCL_ERROR ("[pcl::%s::compute] %zu normals for %zu points!\n", this->getClassName ().c_str (),
-                   normals->size (), surface.size ());
+        PCL_ERROR ("[pcl::%s::compute] %zu normals for %zu points!\n", this->getClassName ().c_str (), normals->size (),
+                   surface.size ());
         return false;
       }
       for (std::size_t i = 0; i < surface.size (); ++i)
@@ -74,7 +75,8 @@ LaplaceBeltramiFeature<PointInT, PointOutT>::computeEigenpairs ()
   return true;
 }
 
-template <typename PointInT, typename PointOutT> std::vector<int>
+template <typename PointInT, typename PointOutT>
+std::vector<int>
 LaplaceBeltramiFeature<PointInT, PointOutT>::rowsOfIndices () const
 {
   const std::vector<int> &vertices = eigenpairs_->vertices;
@@ -88,7 +90,8 @@ LaplaceBeltramiFeature<PointInT, PointOutT>::rowsOfIndices () const
   return rows;
 }
 
-template <typename PointInT, typename PointOutT> void
+template <typename PointInT, typename PointOutT>
+void
 LaplaceBeltramiFeature<PointInT, PointOutT>::writePerPoint (const Eigen::MatrixXd &values,
                                                             const std::vector<int> &rows_of_indices,
                                                             PointCloudOut &output) const
@@ -104,12 +107,14 @@ LaplaceBeltramiFeature<PointInT, PointOutT>::writePerPoint (const Eigen::MatrixX
     const bool present = rows_of_indices[i] >= 0;
     output.is_dense = output.is_dense && present;
     for (int c = 0; c < size; ++c)
-      output[i].histogram[c] = present ? static_cast<float> (values (next, c)) : std::numeric_limits<float>::quiet_NaN ();
+      output[i].histogram[c] =
+          present ? static_cast<float> (values (next, c)) : std::numeric_limits<float>::quiet_NaN ();
     next += present ? 1 : 0;
   }
 }
 
-template <typename PointInT, typename PointOutT> void
+template <typename PointInT, typename PointOutT>
+void
 LaplaceBeltramiFeature<PointInT, PointOutT>::fail (const std::string &what, PointCloudOut &output) const
 {
   PCL_ERROR ("[pcl::%s::compute] %s!\n", this->getClassName ().c_str (), what.c_str ());

@@ -8,7 +8,8 @@ namespace pcl
 {
 namespace isomatch
 {
-template <typename PointInT, typename PointOutT> void
+template <typename PointInT, typename PointOutT>
+void
 LaplaceBeltramiSpectrum<PointInT, PointOutT>::computeFeature (PointCloudOut &output)
 {
   constexpr int count = PointOutT::descriptorSize ();

@@ -20,7 +20,8 @@ namespace pcl
 {
 namespace isomatch
 {
-template <typename PointT> std::uint64_t
+template <typename PointT>
+std::uint64_t
 PoissonDiskThinning<PointT>::coordinateHash (const Eigen::Vector3f &position)
 {
   // splitmix64's finaliser, applied to the bit patterns of the coordinates.
@@ -34,7 +35,8 @@ PoissonDiskThinning<PointT>::coordinateHash (const Eigen::Vector3f &position)
   return mix (mix ((static_cast<std::uint64_t> (bits[0]) << 32) | bits[1]) ^ bits[2]);
 }
 
-template <typename PointT> void
+template <typename PointT>
+void
 PoissonDiskThinning<PointT>::thin (const std::vector<Eigen::Vector3f> &points, const std::vector<std::uint32_t> &order,
                                    float radius, std::vector<std::uint32_t> &kept)
 {
@@ -59,7 +61,8 @@ PoissonDiskThinning<PointT>::thin (const std::vector<Eigen::Vector3f> &points, c
   }
 }
 
-template <typename PointT> bool
+template <typename PointT>
+bool
 PoissonDiskThinning<PointT>::compute (pcl::Indices &kept)
 {
   if (!pcl::PCLBase<PointT>::initCompute ())
@@ -69,7 +72,8 @@ PoissonDiskThinning<PointT>::compute (pcl::Indices &kept)
   }
   if (max_points_ == 0)
   {
-    PCL_ERROR ("[pcl::isomatch::PoissonDiskThinning::compute] at most 0 points asked for; set a maximum of at least 1.\n");
+    PCL_ERROR (
+        "[pcl::isomatch::PoissonDiskThinning::compute] at most 0 points asked for; set a maximum of at least 1.\n");
     pcl::PCLBase<PointT>::deinitCompute ();
     return false;
   }

@@ -79,15 +79,14 @@ checkParameters (const SignatureParameters &parameters, std::size_t points)
   * \param[out] usable the chosen points in their input order; null when that is all of them
   * \return the user-facing reason why the points cannot give a signature, or ""
   */
-template <typename PointInT, typename PointNT> std::string
+template <typename PointInT, typename PointNT>
+std::string
 selectUsablePoints (const pcl::PointCloud<PointInT> &cloud, const pcl::IndicesConstPtr &indices,
                     const pcl::PointCloud<PointNT> &normals, const SignatureParameters &parameters,
                     pcl::IndicesConstPtr &usable)
 {
   const std::size_t points = indices ? indices->size () : cloud.size ();
-  const auto indexAt = [&] (std::size_t i) {
-    return indices ? (*indices)[i] : static_cast<pcl::index_t> (i);
-  };
+  const auto indexAt = [&] (std::size_t i) { return indices ? (*indices)[i] : static_cast<pcl::index_t> (i); };
   // The usable points' positions, copied out so that the sort below moves small records
   // instead of reaching into the cloud for every comparison.
   struct PositionKey
@@ -187,9 +186,10 @@ histograms (const Eigen::MatrixXf &gdm, const RowMajorMatrixXf *surface_distance
   const bool one_pass = parameters.centrality_classes <= 1 && parameters.local_bins > 0;
   const RowMajorMatrixXf counted =
       one_pass ? computeSurfaceAndLocalDistanceHistograms (*surface_distances, parameters.bins, range,
-                                                          parameters.local_bins, local_range, threads)
+                                                           parameters.local_bins, local_range, threads)
       : parameters.centrality_classes > 1
-          ? computeCentralityDistanceHistograms (*surface_distances, parameters.bins, range, parameters.centrality_classes)
+          ? computeCentralityDistanceHistograms (*surface_distances, parameters.bins, range,
+                                                 parameters.centrality_classes)
           : computeSurfaceDistanceHistograms (*surface_distances, parameters.bins, range, false, threads);
   if (counted.size () == 0)
     return {};
@@ -217,7 +217,8 @@ histograms (const Eigen::MatrixXf &gdm, const RowMajorMatrixXf *surface_distance
 }
 } // namespace signature_detail
 
-template <typename PointInT, typename PointNT> bool
+template <typename PointInT, typename PointNT>
+bool
 computeSignatureStages (const typename pcl::PointCloud<PointInT>::ConstPtr &cloud, const pcl::IndicesConstPtr &indices,
                         const typename pcl::PointCloud<PointNT>::ConstPtr &normals,
                         const typename pcl::search::Search<PointInT>::Ptr &search,
@@ -292,8 +293,7 @@ computeSignatureStages (const typename pcl::PointCloud<PointInT>::ConstPtr &clou
   if (largest < static_cast<std::size_t> (parameters.reference_points))
   {
     error = "the largest connected part of the surface graph has " + std::to_string (largest) + " of the " +
-            std::to_string (graph_points) + " points, fewer than the " +
-            std::to_string (parameters.reference_points) +
+            std::to_string (graph_points) + " points, fewer than the " + std::to_string (parameters.reference_points) +
             " reference points; ask for fewer reference points or sample the surface more densely";
     return false;
   }
@@ -327,8 +327,8 @@ computeSignatureStages (const typename pcl::PointCloud<PointInT>::ConstPtr &clou
   stages.fps_seconds = signature_detail::secondsSince (start);
 
   start = Clock::now ();
-  stages.signature = signature_detail::histograms (stages.gdm, surface_histograms ? &surface_distances : nullptr,
-                                                   parameters, threads);
+  stages.signature =
+      signature_detail::histograms (stages.gdm, surface_histograms ? &surface_distances : nullptr, parameters, threads);
   if (stages.signature.size () == 0)
   {
     error = "the histograms could not be computed from the geodesic distances (see the message above); "

@@ -21,7 +21,8 @@ presentRows (const std::vector<int> &rows_of_indices)
 }
 } // namespace detail
 
-template <typename PointInT, typename PointOutT> void
+template <typename PointInT, typename PointOutT>
+void
 HeatKernelSignatureEstimation<PointInT, PointOutT>::computeFeature (PointCloudOut &output)
 {
   constexpr int count = PointOutT::descriptorSize ();
@@ -36,7 +37,8 @@ HeatKernelSignatureEstimation<PointInT, PointOutT>::computeFeature (PointCloudOu
   this->writePerPoint (heatKernelSignature (eigenpairs, detail::presentRows (rows), times, scale_), rows, output);
 }
 
-template <typename PointInT, typename PointOutT> void
+template <typename PointInT, typename PointOutT>
+void
 WaveKernelSignatureEstimation<PointInT, PointOutT>::computeFeature (PointCloudOut &output)
 {
   if (!this->computeEigenpairs ())
@@ -45,8 +47,8 @@ WaveKernelSignatureEstimation<PointInT, PointOutT>::computeFeature (PointCloudOu
   if (eigenpairs.values.size () < 3)
     return this->fail ("the wave kernel needs at least 3 eigenpairs", output);
   const std::vector<int> rows = this->rowsOfIndices ();
-  this->writePerPoint (waveKernelSignature (eigenpairs, detail::presentRows (rows), PointOutT::descriptorSize (), scale_),
-                       rows, output);
+  this->writePerPoint (
+      waveKernelSignature (eigenpairs, detail::presentRows (rows), PointOutT::descriptorSize (), scale_), rows, output);
 }
 } // namespace isomatch
 } // namespace pcl

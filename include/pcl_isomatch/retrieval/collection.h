@@ -29,7 +29,7 @@ struct CollectionEntry
   * \return false when the folder is missing or holds no shape, or the labels file is bad
   */
 bool
-listCollection (const std::string &folder, const std::string &labels_file,
-                std::vector<CollectionEntry> &entries, std::string &error);
+listCollection (const std::string &folder, const std::string &labels_file, std::vector<CollectionEntry> &entries,
+                std::string &error);
 } // namespace isomatch
 } // namespace pcl

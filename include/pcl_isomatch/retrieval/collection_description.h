@@ -19,9 +19,9 @@ struct CollectionDescriptors
   /** Per method, summed over the shapes it computed; a method that took a signature an earlier
     * one computed for the shape (ShapeSurface::computed) counts only its own part. */
   std::vector<double> describe_seconds;
-  std::size_t computed = 0;                              ///< descriptors computed in this run
-  std::size_t cached = 0;                                ///< descriptors read from the cache
-  bool interrupted = false;                              ///< true when the run stopped early
+  std::size_t computed = 0; ///< descriptors computed in this run
+  std::size_t cached = 0;   ///< descriptors read from the cache
+  bool interrupted = false; ///< true when the run stopped early
 };
 
 /** \brief Describe every shape with every method, reading and filling the on-disk cache.
@@ -46,11 +46,9 @@ struct CollectionDescriptors
   * interrupted and how far it got
   */
 bool
-describeCollection (const std::vector<CollectionEntry> &entries,
-                    const std::vector<RetrievalMethod::Ptr> &methods, const SignatureOptions &options,
-                    const std::string &cache_folder, int threads,
+describeCollection (const std::vector<CollectionEntry> &entries, const std::vector<RetrievalMethod::Ptr> &methods,
+                    const SignatureOptions &options, const std::string &cache_folder, int threads,
                     const std::function<void (std::size_t, std::size_t)> &progress,
-                    const std::function<bool ()> &interrupted, CollectionDescriptors &result,
-                    std::string &error);
+                    const std::function<bool ()> &interrupted, CollectionDescriptors &result, std::string &error);
 } // namespace isomatch
 } // namespace pcl

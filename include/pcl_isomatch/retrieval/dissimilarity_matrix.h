@@ -39,7 +39,7 @@ saveDissimilarityMatrix (const std::string &path, const Eigen::MatrixXd &dissimi
   * cores), the same for any thread count. */
 bool
 computeSpectralDissimilarityMatrix (const std::vector<SpectralSignature> &signatures,
-                                    const SpectralMatchingWeights &weights, int threads,
-                                    Eigen::MatrixXd &dissimilarity, std::string &error);
+                                    const SpectralMatchingWeights &weights, int threads, Eigen::MatrixXd &dissimilarity,
+                                    std::string &error);
 } // namespace isomatch
 } // namespace pcl

@@ -32,7 +32,7 @@ rankByDissimilarity (const Eigen::MatrixXd &dissimilarity, int query);
 /** \brief Retrieval measures averaged over the queries of one class. */
 struct ClassScores
 {
-  int members = 0;               ///< shapes carrying this class label
+  int members = 0; ///< shapes carrying this class label
   double nearest_neighbour = 0.0;
   double first_tier = 0.0;
   double second_tier = 0.0;
@@ -68,11 +68,11 @@ struct RetrievalScores
   double second_tier = 0.0;
   double p50 = 0.0;
   double p100 = 0.0;
-  std::vector<double> recall;    ///< the recall levels 0.1, 0.2, …, 1.0
-  std::vector<double> precision; ///< mean interpolated precision at each recall level
+  std::vector<double> recall;                   ///< the recall levels 0.1, 0.2, …, 1.0
+  std::vector<double> precision;                ///< mean interpolated precision at each recall level
   std::map<std::string, ClassScores> per_class; ///< classes with two or more members
   int evaluated_queries = 0;
-  int excluded_queries = 0;      ///< queries of single-member classes
+  int excluded_queries = 0; ///< queries of single-member classes
 };
 
 /** \brief Evaluate an all-against-all dissimilarity matrix against class labels.
@@ -85,10 +85,8 @@ struct RetrievalScores
   *         value, or no class has two members
   */
 bool
-evaluateRetrieval (const Eigen::MatrixXd &dissimilarity,
-                   const std::vector<std::string> &labels,
-                   RetrievalScores &scores,
-                   std::string &error);
+evaluateRetrieval (const Eigen::MatrixXd &dissimilarity, const std::vector<std::string> &labels,
+                   RetrievalScores &scores, std::string &error);
 
 /** \brief As above, reporting bad input with PCL_ERROR.
   * \return the scores, or default scores with evaluated_queries == 0 on bad input

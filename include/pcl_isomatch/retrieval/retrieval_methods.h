@@ -78,8 +78,8 @@ public:
     * \a threads threads (0 = all cores), the same for any thread count.
     */
   virtual bool
-  dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads,
-                       Eigen::MatrixXd &dissimilarity, std::string &error) const = 0;
+  dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads, Eigen::MatrixXd &dissimilarity,
+                       std::string &error) const = 0;
 };
 
 /** \brief The names -methods accepts: the paper's Table 1 in its order, PCL's ESF, then our method

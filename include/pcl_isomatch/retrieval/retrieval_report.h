@@ -43,7 +43,6 @@ saveDissimilarityImage (const std::string &path, const Eigen::MatrixXd &dissimil
 
 /** \brief The precision–recall curves of every method in one SVG plot, like Figure 8. */
 bool
-savePrecisionRecallSVG (const std::string &path, const std::vector<MethodScores> &methods,
-                        std::string &error);
+savePrecisionRecallSVG (const std::string &path, const std::vector<MethodScores> &methods, std::string &error);
 } // namespace isomatch
 } // namespace pcl

@@ -58,8 +58,6 @@ makeSyntheticCollection (const SyntheticCollectionOptions &options = {});
   * \return true when every file was written
   */
 bool
-writeSyntheticCollection (const std::vector<SyntheticShape> &shapes,
-                          const std::string &folder,
-                          std::string &error);
+writeSyntheticCollection (const std::vector<SyntheticShape> &shapes, const std::string &folder, std::string &error);
 } // namespace isomatch
 } // namespace pcl

@@ -29,7 +29,8 @@ splatRadii (const pcl::PointCloud<pcl::PointXYZ>::ConstPtr &cloud, const DepthIm
     return radii;
   pcl::KdTreeFLANN<pcl::PointXYZ> tree;
   tree.setInputCloud (cloud);
-  const int k = std::min<int> (parameters.splat_neighbours + 1, static_cast<int> (cloud->size ())); // +1: the point itself
+  const int k =
+      std::min<int> (parameters.splat_neighbours + 1, static_cast<int> (cloud->size ())); // +1: the point itself
   pcl::Indices neighbours;
   std::vector<float> squared_distances;
   for (std::size_t i = 0; i < cloud->size (); ++i)
@@ -108,7 +109,9 @@ renderDepthImages (const pcl::PointCloud<pcl::PointXYZ> &normalised, const Depth
   const pcl::PointCloud<pcl::PointXYZ>::ConstPtr cloud (new pcl::PointCloud<pcl::PointXYZ> (normalised));
   const std::vector<float> radii = splatRadii (cloud, parameters);
   const float pixels_per_unit = 0.5f * static_cast<float> (size);
-  const auto centre = [pixels_per_unit] (int pixel) { return (static_cast<float> (pixel) + 0.5f) / pixels_per_unit - 1.f; };
+  const auto centre = [pixels_per_unit] (int pixel) {
+    return (static_cast<float> (pixel) + 0.5f) / pixels_per_unit - 1.f;
+  };
   for (std::size_t i = 0; i < cloud->size (); ++i)
   {
     const Eigen::Vector3f p = (*cloud)[i].getVector3fMap ();
@@ -172,7 +175,8 @@ lowFrequencyMagnitudes (const RowMajorMatrixXf &image, int max_frequency)
       const int step = v % height;
       std::complex<double> sum = 0.0;
       for (int r = 0, phase = 0; r < height; ++r, phase = (phase + step) % height)
-        sum += rows_dft[static_cast<std::size_t> (r) * (2 * k + 1) + (u + k)] * w_rows[static_cast<std::size_t> (phase)];
+        sum +=
+            rows_dft[static_cast<std::size_t> (r) * (2 * k + 1) + (u + k)] * w_rows[static_cast<std::size_t> (phase)];
       magnitudes (next++) = static_cast<float> (std::abs (sum) * scale);
     }
   return magnitudes;
@@ -186,8 +190,9 @@ computeDepthImageDescriptor (const pcl::PointCloud<pcl::PointNormal> &surface, c
       parameters.splat_neighbours < 1)
   {
     error = "depth images need a frequency k ≥ 0, an image side of at least 2k + 1 pixels and at least 1 splat "
-            "neighbour; got k = " + std::to_string (parameters.max_frequency) + ", side " +
-            std::to_string (parameters.image_size) + ", " + std::to_string (parameters.splat_neighbours) + " neighbours";
+            "neighbour; got k = " +
+            std::to_string (parameters.max_frequency) + ", side " + std::to_string (parameters.image_size) + ", " +
+            std::to_string (parameters.splat_neighbours) + " neighbours";
     return false;
   }
   pcl::PointCloud<pcl::PointXYZ> normalised;

@@ -196,7 +196,9 @@ isCorrespondence (const PointCorrespondence &correspondence, int x_points, int y
       return false;
     x_covered[static_cast<std::size_t> (a)] = y_covered[static_cast<std::size_t> (b)] = 1;
   }
-  const auto all = [] (const std::vector<char> &v) { return std::all_of (v.begin (), v.end (), [] (char c) { return c != 0; }); };
+  const auto all = [] (const std::vector<char> &v) {
+    return std::all_of (v.begin (), v.end (), [] (char c) { return c != 0; });
+  };
   return all (x_covered) && all (y_covered);
 }
 

@@ -1,34 +1,12 @@
 #include "command_line.h"
+#include "command_line_arguments.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-namespace
-{
-// argv as the apps receive it, backed by strings that outlive the call.
-struct Arguments
-{
-  explicit Arguments (std::vector<std::string> words) : storage (std::move (words))
-  {
-    for (auto &word : storage)
-      pointers.push_back (word.data ());
-  }
-  int
-  argc () const
-  {
-    return static_cast<int> (pointers.size ());
-  }
-  char **
-  argv ()
-  {
-    return pointers.data ();
-  }
-  std::vector<std::string> storage;
-  std::vector<char *> pointers;
-};
-} // namespace
+using command_line_test::Arguments;
 
 TEST (CommandLine, AbsentOptionKeepsTheDefault)
 {

@@ -1,4 +1,5 @@
 // The signature options of the apps: the variants, their ranges, local bins and thinning.
+#include "command_line_arguments.h"
 #include "signature_option_parsing.h"
 
 #include <gtest/gtest.h>
@@ -10,33 +11,11 @@ namespace
 {
 using namespace pcl::isomatch;
 
-// argv as the apps receive it, backed by strings that outlive the call.
-struct Arguments
-{
-  explicit Arguments (std::vector<std::string> words) : storage (std::move (words))
-  {
-    storage.insert (storage.begin (), "app");
-    for (auto &word : storage)
-      pointers.push_back (word.data ());
-  }
-  int
-  argc () const
-  {
-    return static_cast<int> (pointers.size ());
-  }
-  char **
-  argv ()
-  {
-    return pointers.data ();
-  }
-  std::vector<std::string> storage;
-  std::vector<char *> pointers;
-};
-
 bool
 parse (std::vector<std::string> words, SignatureOptions &options, std::string &error)
 {
-  Arguments args (std::move (words));
+  words.insert (words.begin (), "app");
+  command_line_test::Arguments args (std::move (words));
   return parseSignatureOptions (args.argc (), args.argv (), options, error);
 }
 } // namespace

@@ -14,6 +14,7 @@ add_executable(pcl_isomatch_bench
   laplacian_dump.cpp
   match_benchmarks.cpp
   process_memory.cpp
+  quantile_benchmarks.cpp
   retrieval_benchmark.cpp
   shortest_path_benchmarks.cpp
   signature_benchmarks.cpp

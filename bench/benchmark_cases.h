@@ -37,6 +37,15 @@ registerSignatureBenchmarks (BenchmarkInputs &inputs);
 void
 registerShortestPathBenchmarks (BenchmarkInputs &inputs);
 
+/** \brief Register BM_FenceQuantiles (the eSIG's bucketed quartile selection) and
+  * BM_NthElementQuantiles (std::nth_element on a copy, the plain way, with a same_bits counter
+  * saying whether it gave the eSIG's quartiles), on the eSIG edge lengths of the 30k-point
+  * signature surface, one thread each.
+  * \param[in] inputs the surfaces; must outlive the benchmark run
+  */
+void
+registerQuantileBenchmarks (BenchmarkInputs &inputs);
+
 /** \brief The surface sizes of BM_PointCloudLaplacian and BM_LaplacianEigenpairs, and of the
   * dumped Laplacians. */
 inline const std::vector<int> kLaplacianPoints = {10000, 30000};

@@ -51,6 +51,7 @@ main (int argc, char **argv)
   registerMatchBenchmarks (inputs);
   registerSignatureBenchmarks (inputs);
   registerShortestPathBenchmarks (inputs);
+  registerQuantileBenchmarks (inputs);
   registerSpectralBenchmarks (inputs);
   if (!registerRetrievalBenchmark (inputs))
     std::fprintf (stderr, "pcl_isomatch_bench: BM_Retrieval skipped: it needs the TOSCA folder "

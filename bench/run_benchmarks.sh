@@ -104,6 +104,10 @@ run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true \
   --benchmark_filter='^BM_(ShortestPaths|BatchedShortestPaths|BoostDijkstra|GDM|GDMWithSurfaceDistances)(/|$)' --benchmark_out="$results/shortest_paths.json"
 
+# A hand-tuned piece against the plain library way on the same input, interleaved as above.
+run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true \
+  --benchmark_filter='^BM_(FenceQuantiles|NthElementQuantiles)$' --benchmark_out="$results/quantiles.json"
+
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" \
   --benchmark_filter='^BM_Signature/(10000|30000)/|^BM_SignatureReferencePoints/(64|128|256)/' \
   --benchmark_out="$results/signature_small.json"

@@ -192,6 +192,36 @@ def shortest_path_section(cases, signature):
     return lines + [""] + gdm_rows_lines(cases)
 
 
+def hand_tuned_section(cases, signature):
+    """Each hand-tuned piece against the plain library way, on the same input in the same run."""
+    ours, plain = case_or_none(cases, "BM_FenceQuantiles"), case_or_none(cases, "BM_NthElementQuantiles")
+    if not ours or not plain:
+        return []
+    rows = [(f"`{name}`", what, seconds(case["real_s"]), seconds(case["cpu_s"]), runs_note(case))
+            for name, what, case in [
+                ("BM_FenceQuantiles", "esig_detail::quantiles (ours): values counted by their top 16 bits, each "
+                                      "order statistic selected within its bucket", ours),
+                ("BM_NthElementQuantiles", "std::nth_element on a copy, once per order statistic (the plain way)",
+                 plain)]]
+    line = (f"Plain / ours: {plain['real_s'] / ours['real_s']:.2f} × wall clock, "
+            f"{plain['cpu_s'] / ours['cpu_s']:.2f} × CPU; the same quartiles bit for bit: "
+            + ("yes" if plain.get("same_bits") == 1 else "**NO**") + ".")
+    if signature and "esig_s" in signature:
+        line += (f" The whole eSIG of BM_Signature/30000 took {seconds(signature['esig_s'])}, so the selection's "
+                 f"saving is {100 * (plain['real_s'] - ours['real_s']) / signature['esig_s']:.1f} % of it.")
+    return [
+        "## Hand-tuned pieces against the plain library way",
+        "",
+        f"The quartiles of the eSIG's outlier fence, on the {ours['values']:,.0f} edge lengths of the eSIG of "
+        "the 30,000-point signature surface, one thread, repetitions interleaved.",
+        "",
+        table(["Case", "What", "Median", "CPU", "Runs"], rows),
+        "",
+        line,
+        "",
+    ]
+
+
 def gdm_rows_lines(cases):
     """The GDM alone against the GDM with the surface distances, on the same graph."""
     alone, surface = case_or_none(cases, "BM_GDM"), case_or_none(cases, "BM_GDMWithSurfaceDistances")
@@ -557,6 +587,7 @@ def main():
         ]
 
     out += shortest_path_section(cases, case_or_none(cases, "BM_Signature/30000"))
+    out += hand_tuned_section(cases, case_or_none(cases, "BM_Signature/30000"))
     out += spectral_section(cases, scipy_eigsh)
 
     twice = [case_or_none(cases, n) for n in ("BM_Signature/30000", "BM_SignatureReferencePoints/256")]

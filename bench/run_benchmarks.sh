@@ -98,11 +98,12 @@ run /usr/bin/python3 "$root/bench/scipy_assignment.py" "$results/costs" "$result
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" \
   --benchmark_filter='^BM_Retrieval' --benchmark_out="$results/retrieval.json"
 
-# One shortest-path run, ours against Boost's Dijkstra on the same eSIG, and 16 at once; the GDM on it
+# One shortest-path run, ours against Boost's Dijkstra (as the tests' oracle uses it, and the efficient
+# way) on the same eSIG, and 16 at once; the GDM on it
 # alone and with the surface distances. The pairs are compared as ratios, so their repetitions
 # are interleaved: a slow spell of the machine then falls on both sides alike.
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true \
-  --benchmark_filter='^BM_(ShortestPaths|BatchedShortestPaths|BoostDijkstra|GDM|GDMWithSurfaceDistances)(/|$)' --benchmark_out="$results/shortest_paths.json"
+  --benchmark_filter='^BM_(ShortestPaths|BatchedShortestPaths|BoostDijkstra|BoostCSRDijkstra|GDM|GDMWithSurfaceDistances)(/|$)' --benchmark_out="$results/shortest_paths.json"
 
 # A hand-tuned piece against the plain library way on the same input, interleaved as above.
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true \

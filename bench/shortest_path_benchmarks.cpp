@@ -1,9 +1,11 @@
 // BM_ShortestPaths and BM_BoostDijkstra: one full shortest-path run on the eSIG of the signature
 // surface, ours (ShortestPathSearch) against Boost's dijkstra_shortest_paths on the same graph.
+// BM_BoostCSRDijkstra: Boost used the efficient way (boost_csr_dijkstra.h), the plain-library peer.
 // BM_BatchedShortestPaths: the same sources 16 at a time (BatchedShortestPaths).
 // BM_GDM and BM_GDMWithSurfaceDistances: the GDM of N = 256 FPS points on that graph, alone and
 // with every point's distances to the whole surface, on one thread.
 #include "benchmark_cases.h"
+#include "boost_csr_dijkstra.h"
 #include "boost_dijkstra_oracle.h"
 
 #include "../src/batched_shortest_paths.h"
@@ -131,6 +133,35 @@ registerShortestPathBenchmarks (BenchmarkInputs &inputs)
     {
       // Boost's own use: each call allocates its distance, colour and queue maps.
       const std::vector<float> distances = boost_dijkstra.distancesFrom (input.sources[next]);
+      benchmark::DoNotOptimize (distances.data ());
+      next = (next + 1) % input.sources.size ();
+    }
+    setInputCounters (state, input);
+    state.counters["same_bits"] = same_bits ? 1 : 0;
+  })->Unit (benchmark::kMillisecond);
+
+  benchmark::RegisterBenchmark ("BM_BoostCSRDijkstra", [&inputs] (benchmark::State &state) {
+    const ShortestPathInput &input = shortestPathInput (inputs);
+    if (!input.error.empty ())
+    {
+      state.SkipWithError (input.error.c_str ());
+      return;
+    }
+    BoostCSRDijkstra boost_dijkstra (input.component);
+    // Outside the timing: both give the same distances, bit for bit, from every source.
+    ShortestPathSearch search (input.component);
+    std::vector<float> ours;
+    bool same_bits = true;
+    for (const GeodesicGraph::Index source : input.sources)
+    {
+      search.distancesFrom (source, ours);
+      const std::vector<float> &theirs = boost_dijkstra.distancesFrom (source);
+      same_bits = same_bits && std::memcmp (ours.data (), theirs.data (), ours.size () * sizeof (float)) == 0;
+    }
+    static std::size_t next = 0;
+    for (auto _ : state)
+    {
+      const std::vector<float> &distances = boost_dijkstra.distancesFrom (input.sources[next]);
       benchmark::DoNotOptimize (distances.data ());
       next = (next + 1) % input.sources.size ();
     }

@@ -158,6 +158,12 @@ def shortest_path_section(cases, signature):
                 ("BM_ShortestPaths", "ShortestPathSearch::distancesFrom (ours), buffers kept from run to run", ours),
                 ("BM_BoostDijkstra", "boost::dijkstra_shortest_paths on an adjacency_list, maps allocated by each "
                                      "call (the tests' oracle, test/boost_dijkstra_oracle.h)", boost)]]
+    csr = case_or_none(cases, "BM_BoostCSRDijkstra")
+    if csr:
+        rows.append(("`BM_BoostCSRDijkstra`", "boost::dijkstra_shortest_paths_no_color_map_no_init on a "
+                     "compressed_sparse_row_graph (a 4-ary d_ary_heap_indirect), distances kept from run to run: "
+                     "Boost the efficient way (bench/boost_csr_dijkstra.h)", seconds(csr["real_s"]),
+                     seconds(csr["cpu_s"]), seconds(256 * csr["cpu_s"]), runs_note(csr)))
     batched = case_or_none(cases, "BM_BatchedShortestPaths")
     if batched:
         sources = batched["batch_sources"]
@@ -182,6 +188,10 @@ def shortest_path_section(cases, signature):
         f"Same distances bit for bit from all {boost['sources']:.0f} sources: "
         + ("yes" if boost.get("same_bits") == 1 else "**NO**") + ".",
     ]
+    if csr:
+        lines[-1] += (f" Boost the efficient way / ours: {csr['real_s'] / ours['real_s']:.1f} × wall clock, "
+                      f"{csr['cpu_s'] / ours['cpu_s']:.1f} × CPU, the same distances bit for bit: "
+                      + ("yes" if csr.get("same_bits") == 1 else "**NO**") + ".")
     if batched:
         lines[-1] += (f" Batched, per source: {ours['cpu_s'] * batched['batch_sources'] / batched['cpu_s']:.2f} × "
                       f"faster than ours one by one (CPU), after {batched['sweeps_per_batch']:.1f} sweeps per batch; "

@@ -11,6 +11,7 @@ add_executable(pcl_isomatch_bench
   bench_options.cpp
   benchmark_inputs.cpp
   cost_dump.cpp
+  cost_matrix_benchmarks.cpp
   laplacian_dump.cpp
   match_benchmarks.cpp
   process_memory.cpp

@@ -37,6 +37,14 @@ registerSignatureBenchmarks (BenchmarkInputs &inputs);
 void
 registerShortestPathBenchmarks (BenchmarkInputs &inputs);
 
+/** \brief Register BM_ChiSquareCostMatrix/<block bytes> (the χ² cost matrix of BM_Match/256's
+  * pair by the kernel of one instruction set, skipped where the processor lacks it) and
+  * BM_ChiSquareCostMatrixPlain (one chiSquareDistance per pair), each with a same_bits counter.
+  * \param[in] inputs the signatures; must outlive the benchmark run
+  */
+void
+registerCostMatrixBenchmarks (BenchmarkInputs &inputs);
+
 /** \brief Register BM_FenceQuantiles (the eSIG's bucketed quartile selection) and
   * BM_NthElementQuantiles (std::nth_element on a copy, the plain way, with a same_bits counter
   * saying whether it gave the eSIG's quartiles), on the eSIG edge lengths of the 30k-point

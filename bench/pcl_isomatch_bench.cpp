@@ -49,6 +49,7 @@ main (int argc, char **argv)
   }
 
   registerMatchBenchmarks (inputs);
+  registerCostMatrixBenchmarks (inputs);
   registerSignatureBenchmarks (inputs);
   registerShortestPathBenchmarks (inputs);
   registerQuantileBenchmarks (inputs);

@@ -105,9 +105,9 @@ run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true \
   --benchmark_filter='^BM_(ShortestPaths|BatchedShortestPaths|BoostDijkstra|BoostCSRDijkstra|GDM|GDMWithSurfaceDistances)(/|$)' --benchmark_out="$results/shortest_paths.json"
 
-# A hand-tuned piece against the plain library way on the same input, interleaved as above.
+# The hand-tuned pieces against the plain library way on the same inputs, interleaved as above.
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true \
-  --benchmark_filter='^BM_(FenceQuantiles|NthElementQuantiles)$' --benchmark_out="$results/quantiles.json"
+  --benchmark_filter='^BM_(FenceQuantiles|NthElementQuantiles|ChiSquareCostMatrix/[0-9]+|ChiSquareCostMatrixPlain)$' --benchmark_out="$results/quantiles.json"
 
 run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" \
   --benchmark_filter='^BM_Signature/(10000|30000)/|^BM_SignatureReferencePoints/(64|128|256)/' \

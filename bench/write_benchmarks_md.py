@@ -229,6 +229,39 @@ def hand_tuned_section(cases, signature):
         "",
         line,
         "",
+    ] + cost_matrix_lines(cases)
+
+
+INSTRUCTION_SETS = {"16": "the baseline (SSE2)", "32": "AVX2", "64": "AVX-512"}
+
+
+def cost_matrix_lines(cases):
+    """The χ² cost matrix kernel of each instruction set against the plain loop."""
+    plain = case_or_none(cases, "BM_ChiSquareCostMatrixPlain")
+    if not plain:
+        return []
+    rows, kernels = [], []
+    for width, name in INSTRUCTION_SETS.items():
+        case = cases.get(f"BM_ChiSquareCostMatrix/{width}")
+        if case is None:
+            continue
+        if "error" in case:
+            rows.append((f"`BM_ChiSquareCostMatrix/{width}`", f"the kernel compiled for {name}: {case['error']}",
+                         "–", "–", "–", "–", "–"))
+            continue
+        kernels.append((name, case))
+        rows.append((f"`BM_ChiSquareCostMatrix/{width}`", f"the kernel compiled for {name}", seconds(case["real_s"]),
+                     seconds(case["cpu_s"]), f"{plain['cpu_s'] / case['cpu_s']:.1f} ×",
+                     "yes" if case.get("same_bits") == 1 else "**NO**", runs_note(case)))
+    rows.append(("`BM_ChiSquareCostMatrixPlain`", "one chiSquareDistance per pair, the plain loop",
+                 seconds(plain["real_s"]), seconds(plain["cpu_s"]), "1.0 ×", "–", runs_note(plain)))
+    return [
+        f"The χ² cost matrix of BM_Match/256's signature pair ({plain['rows']:.0f} rows of {plain['columns']:.0f} "
+        "columns), one thread, repetitions interleaved: the kernel of each instruction set (the library runs the "
+        "best one the processor has) against the plain loop. A set this processor lacks is reported, not timed.",
+        "",
+        table(["Case", "What", "Median", "CPU", "Plain / it (CPU)", "Plain loop's bits", "Runs"], rows),
+        "",
     ]
 
 

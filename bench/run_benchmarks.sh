@@ -113,6 +113,15 @@ run "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions
   --benchmark_filter='^BM_Signature/(10000|30000)/|^BM_SignatureReferencePoints/(64|128|256)/' \
   --benchmark_out="$results/signature_small.json"
 
+# What the huge-page advice buys: the 30k-point signature and the GDM again in processes without it,
+# and without it but with glibc's own tunable, whose malloc advises huge pages for its large blocks.
+mkdir -p "$results/huge_pages_off" "$results/glibc_hugetlb"
+run env PCL_ISOMATCH_HUGE_PAGES=0 "$bench" "${common[@]}" "${gbench[@]}" --benchmark_repetitions="$repetitions" \
+  --benchmark_filter='^BM_(Signature/30000/|GDM$)' --benchmark_out="$results/huge_pages_off/signature.json"
+run env PCL_ISOMATCH_HUGE_PAGES=0 GLIBC_TUNABLES=glibc.malloc.hugetlb=1 "$bench" "${common[@]}" "${gbench[@]}" \
+  --benchmark_repetitions="$repetitions" --benchmark_filter='^BM_(Signature/30000/|GDM$)' \
+  --benchmark_out="$results/glibc_hugetlb/signature.json"
+
 if [ "$large_repetitions" = auto ]; then
   large_repetitions=$(/usr/bin/python3 - "$results/signature_small.json" "$repetitions" <<'PYTHON'
 import json, sys

@@ -232,6 +232,35 @@ def hand_tuned_section(cases, signature):
     ] + cost_matrix_lines(cases)
 
 
+def huge_page_lines(cases, results_dir):
+    """BM_Signature/30000 and BM_GDM with the library's huge-page advice, without it, and without it
+    but with glibc's tunable, each from its own process of the same run."""
+    variants = [("the library's advice (default)", cases)]
+    for folder, what in [("huge_pages_off", "no advice (PCL_ISOMATCH_HUGE_PAGES=0)"),
+                         ("glibc_hugetlb", "no advice, glibc's tunable instead (GLIBC_TUNABLES=glibc.malloc.hugetlb=1)")]:
+        path = os.path.join(results_dir, folder)
+        if os.path.isdir(path):
+            variants.append((what, read_google_benchmark(path)[0]))
+    if len(variants) == 1:
+        return []
+    rows = []
+    for what, found in variants:
+        signature, gdm = case_or_none(found, "BM_Signature/30000"), case_or_none(found, "BM_GDM")
+        if not signature or not gdm:
+            continue
+        rows.append((what, seconds(signature["real_s"]), seconds(signature["cpu_s"]), seconds(gdm["real_s"]),
+                     runs_note(signature)))
+    return [
+        "Huge pages: the 30,000-point signature (BM_Signature/30000, all cores) and the GDM of N = 256 (BM_GDM, "
+        "one thread) with the library's transparent-huge-page advice on its large buffers, without it, and "
+        "without it but with glibc's own huge-page tunable; each variant a process of its own in this run, so "
+        "the machine's drift between them is in the differences.",
+        "",
+        table(["Huge pages", "BM_Signature/30000", "CPU", "BM_GDM", "Runs"], rows),
+        "",
+    ]
+
+
 INSTRUCTION_SETS = {"16": "the baseline (SSE2)", "32": "AVX2", "64": "AVX-512"}
 
 
@@ -631,6 +660,7 @@ def main():
 
     out += shortest_path_section(cases, case_or_none(cases, "BM_Signature/30000"))
     out += hand_tuned_section(cases, case_or_none(cases, "BM_Signature/30000"))
+    out += huge_page_lines(cases, results_dir)
     out += spectral_section(cases, scipy_eigsh)
 
     twice = [case_or_none(cases, n) for n in ("BM_Signature/30000", "BM_SignatureReferencePoints/256")]

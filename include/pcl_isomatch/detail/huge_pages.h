@@ -13,7 +13,8 @@ namespace detail
   * pages when they are first touched (Linux; elsewhere, or when the kernel refuses, nothing
   * happens). A large buffer then costs one page fault per 2 MiB instead of one per 4 KiB: on
   * virtual machines, where a fault is expensive, those faults cost more than the work on the
-  * buffer. Call it before the buffer's first use; the contents are not changed. */
+  * buffer. Call it before the buffer's first use; the contents are not changed. The environment
+  * variable PCL_ISOMATCH_HUGE_PAGES=0 turns the advice off. */
 void
 adviseHugePages (const void *data, std::size_t bytes);
 

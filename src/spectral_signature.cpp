@@ -138,7 +138,8 @@ computeSurfaceEigenpairs (const pcl::PointCloud<pcl::PointNormal>::ConstPtr &poi
     thinning.setInputCloud (points);
     thinning.setMaxPoints (parameters.max_laplacian_points);
     pcl::Indices kept;
-    if (!thinning.compute (kept))
+    thinning.filter (kept);
+    if (kept.empty ())
     {
       error = "the cloud could not be thinned for its Laplacian";
       return false;

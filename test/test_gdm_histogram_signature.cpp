@@ -572,7 +572,8 @@ TEST (SignaturePipeline, LargerCloudsAreThinnedBeforeTheGraph)
   thinning.setInputCloud (ellipsoid ());
   thinning.setMaxPoints (1500);
   const pcl::IndicesPtr subset (new pcl::Indices);
-  ASSERT_TRUE (thinning.compute (*subset));
+  thinning.filter (*subset);
+  ASSERT_FALSE (subset->empty ());
   parameters.max_graph_points = 0;
   SignatureResult expected;
   std::string error;

@@ -33,7 +33,7 @@ thin (const Cloud::ConstPtr &cloud, std::size_t max_points, const pcl::IndicesPt
     thinning.setIndices (indices);
   thinning.setMaxPoints (max_points);
   Thinned result;
-  EXPECT_TRUE (thinning.compute (result.kept));
+  thinning.filter (result.kept);
   result.radius = thinning.getRadius ();
   return result;
 }
@@ -209,13 +209,47 @@ TEST (PoissonDiskThinning, CoincidentPointsLeaveOne)
   EXPECT_EQ (thin (cloud, 10).kept, pcl::Indices{0});
 }
 
-TEST (PoissonDiskThinning, RejectsAMaximumOfZeroAndNoInput)
+TEST (PoissonDiskThinning, LeavesTheOutputWithoutInputAndGivesNothingForAMaximumOfZero)
 {
   PoissonDiskThinning<pcl::PointNormal> thinning;
   pcl::Indices kept{42};
-  EXPECT_FALSE (thinning.compute (kept));
+  thinning.filter (kept);
+  EXPECT_EQ (kept, pcl::Indices{42});
   thinning.setInputCloud (samplePlane (10, 1));
   thinning.setMaxPoints (0);
-  EXPECT_FALSE (thinning.compute (kept));
-  EXPECT_EQ (kept, pcl::Indices{42});
+  thinning.filter (kept);
+  EXPECT_TRUE (kept.empty ());
+}
+
+TEST (PoissonDiskThinning, IsAFilterWhoseNegativeAndRemovedIndicesAreTheRest)
+{
+  const Cloud::ConstPtr cloud = samplePlane (2000, 3);
+  PoissonDiskThinning<pcl::PointNormal> thinning (true);
+  thinning.setInputCloud (cloud);
+  thinning.setMaxPoints (300);
+  pcl::Indices kept;
+  thinning.filter (kept);
+  const pcl::Indices removed = *thinning.getRemovedIndices ();
+  ASSERT_FALSE (kept.empty ());
+  EXPECT_LE (kept.size (), 300u);
+  EXPECT_EQ (kept.size () + removed.size (), cloud->size ());
+  pcl::Indices all = kept;
+  all.insert (all.end (), removed.begin (), removed.end ());
+  std::sort (all.begin (), all.end ());
+  for (std::size_t i = 0; i < all.size (); ++i)
+    ASSERT_EQ (all[i], static_cast<pcl::index_t> (i));
+
+  thinning.setNegative (true);
+  pcl::Indices left_out;
+  thinning.filter (left_out);
+  EXPECT_EQ (left_out, removed);
+  EXPECT_EQ (*thinning.getRemovedIndices (), kept);
+
+  // filter (cloud) gives the kept points themselves.
+  thinning.setNegative (false);
+  Cloud points;
+  thinning.filter (points);
+  ASSERT_EQ (points.size (), kept.size ());
+  for (std::size_t i = 0; i < kept.size (); ++i)
+    EXPECT_EQ ((*cloud)[kept[i]].getVector3fMap (), points[i].getVector3fMap ());
 }

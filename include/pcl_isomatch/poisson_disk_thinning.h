@@ -1,6 +1,6 @@
 #pragma once
 
-#include <pcl/pcl_base.h>
+#include <pcl/filters/filter_indices.h>
 #include <pcl/point_cloud.h>
 
 #include <Eigen/Core>
@@ -27,15 +27,26 @@ namespace isomatch
   *
   * A cloud of at most M finite points is returned whole. Points with a non-finite coordinate are
   * never kept.
+  *
+  * A pcl::FilterIndices: filter (indices) gives the kept points' cloud indices, in increasing
+  * order of their position in the input indices; filter (cloud) the kept points;
+  * setNegative (true) the points left out instead, and getRemovedIndices () those left out when
+  * the filter was built with extract_removed_indices. Without an input cloud the output is left
+  * as it is, as every PCL filter leaves it; when M is 0 it is empty, after a PCL_ERROR.
   */
 template <typename PointT>
-class PoissonDiskThinning : public pcl::PCLBase<PointT>
+class PoissonDiskThinning : public pcl::FilterIndices<PointT>
 {
 public:
   using Ptr = shared_ptr<PoissonDiskThinning<PointT>>;
   using ConstPtr = shared_ptr<const PoissonDiskThinning<PointT>>;
 
-  PoissonDiskThinning () = default;
+  /** \param[in] extract_removed_indices whether getRemovedIndices () is to hold the points left out */
+  explicit PoissonDiskThinning (bool extract_removed_indices = false)
+      : pcl::FilterIndices<PointT> (extract_removed_indices)
+  {
+    this->filter_name_ = "PoissonDiskThinning";
+  }
 
   /** \brief Set M, the largest number of points to keep.
       * \param[in] max_points at least 1 (default: no limit, every finite point is kept)
@@ -53,15 +64,7 @@ public:
     return max_points_;
   }
 
-  /** \brief Choose the subset.
-      * \param[out] kept the cloud indices of the kept points, in increasing order of their
-      * position in the input indices (all input indices when no thinning is needed)
-      * \return false (after a PCL_ERROR, \a kept untouched) without an input cloud or when M is 0
-      */
-  bool
-  compute (pcl::Indices &kept);
-
-  /** \brief The radius ρ of the last compute (): kept points are at least this far apart;
+  /** \brief The radius ρ of the last filter (): kept points are at least this far apart;
       * 0 when the input was returned whole. */
   float
   getRadius () const
@@ -77,10 +80,21 @@ public:
   coordinateHash (const Eigen::Vector3f &position);
 
 protected:
-  using pcl::PCLBase<PointT>::input_;
-  using pcl::PCLBase<PointT>::indices_;
+  using pcl::FilterIndices<PointT>::input_;
+  using pcl::FilterIndices<PointT>::indices_;
+  using pcl::FilterIndices<PointT>::negative_;
+  using pcl::FilterIndices<PointT>::extract_removed_indices_;
+  using pcl::FilterIndices<PointT>::removed_indices_;
+
+  /** \brief The kept points (or with setNegative (true) those left out) as cloud indices. */
+  void
+  applyFilter (pcl::Indices &indices) override;
 
 private:
+  /** \brief The kept points' cloud indices; false after a PCL_ERROR when M is 0. */
+  bool
+  choose (pcl::Indices &kept);
+
   /** \brief The greedy sample of \a points visited in \a order for the radius \a radius, as
       * positions in \a points. */
   static void

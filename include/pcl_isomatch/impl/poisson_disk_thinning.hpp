@@ -62,19 +62,41 @@ PoissonDiskThinning<PointT>::thin (const std::vector<Eigen::Vector3f> &points, c
 }
 
 template <typename PointT>
-bool
-PoissonDiskThinning<PointT>::compute (pcl::Indices &kept)
+void
+PoissonDiskThinning<PointT>::applyFilter (pcl::Indices &indices)
 {
-  if (!pcl::PCLBase<PointT>::initCompute ())
+  pcl::Indices kept;
+  if (!choose (kept))
   {
-    PCL_ERROR ("[pcl::isomatch::PoissonDiskThinning::compute] no input cloud; call setInputCloud () first.\n");
-    return false;
+    indices.clear ();
+    removed_indices_->clear ();
+    return;
   }
+  // Each input index is kept or left out, by its position in the input indices.
+  std::vector<bool> is_kept (indices_->size (), false);
+  for (std::size_t position = 0, k = 0; position < indices_->size () && k < kept.size (); ++position)
+    if ((*indices_)[position] == kept[k])
+    {
+      is_kept[position] = true;
+      ++k;
+    }
+  pcl::Indices left_out;
+  for (std::size_t position = 0; position < indices_->size (); ++position)
+    if (!is_kept[position])
+      left_out.push_back ((*indices_)[position]);
+  if (extract_removed_indices_)
+    *removed_indices_ = negative_ ? kept : left_out;
+  indices = negative_ ? std::move (left_out) : std::move (kept);
+}
+
+template <typename PointT>
+bool
+PoissonDiskThinning<PointT>::choose (pcl::Indices &kept)
+{
   if (max_points_ == 0)
   {
-    PCL_ERROR (
-        "[pcl::isomatch::PoissonDiskThinning::compute] at most 0 points asked for; set a maximum of at least 1.\n");
-    pcl::PCLBase<PointT>::deinitCompute ();
+    PCL_ERROR ("[pcl::isomatch::PoissonDiskThinning::filter] at most 0 points asked for; set a maximum of at least "
+               "1.\n");
     return false;
   }
   radius_ = 0.f;
@@ -89,7 +111,6 @@ PoissonDiskThinning<PointT>::compute (pcl::Indices &kept)
   if (points.size () <= max_points_)
   {
     kept = std::move (finite_indices);
-    pcl::PCLBase<PointT>::deinitCompute ();
     return true;
   }
   Eigen::Vector3f bounds_min = points.front (), bounds_max = points.front ();
@@ -141,7 +162,6 @@ PoissonDiskThinning<PointT>::compute (pcl::Indices &kept)
   for (std::size_t i = 0; i < best.size (); ++i)
     kept[i] = finite_indices[best[i]];
   radius_ = best_radius;
-  pcl::PCLBase<PointT>::deinitCompute ();
   return true;
 }
 } // namespace isomatch

@@ -258,7 +258,7 @@ computeSignatureStages (const typename pcl::PointCloud<PointInT>::ConstPtr &clou
       thinning.setIndices (graph_indices);
     thinning.setMaxPoints (parameters.max_graph_points);
     const auto kept = std::make_shared<pcl::Indices> ();
-    thinning.compute (*kept);
+    thinning.filter (*kept);
     graph_indices = kept;
   }
   const std::size_t graph_points = graph_indices ? graph_indices->size () : points;

@@ -1,5 +1,6 @@
 #include "benchmark_inputs.h"
 
+#include <pcl_isomatch/esig_estimation.h>
 #include <pcl_isomatch/file_extension.h>
 #include <pcl_isomatch/signature_pipeline.h>
 #include <pcl_isomatch/surface_loading.h>
@@ -112,6 +113,24 @@ BenchmarkInputs::cachedSignature (const std::string &shape, int reference_points
     return false;
   }
   return saveSignature (path, signature, error);
+}
+
+bool
+BenchmarkInputs::signatureESIG (std::size_t points, GeodesicGraph &graph, std::string &error)
+{
+  pcl::PointCloud<pcl::PointNormal>::Ptr surface (new pcl::PointCloud<pcl::PointNormal>);
+  if (!sampleShape (signatureShape (), points, *surface, error))
+    return false;
+  const SignatureParameters defaults;
+  ESIGEstimation<pcl::PointNormal, pcl::PointNormal> esig;
+  esig.setInputCloud (surface);
+  esig.setInputNormals (surface);
+  esig.setKSearch (defaults.k);
+  esig.setMaxNormalAngle (defaults.max_normal_angle);
+  if (esig.compute (graph))
+    return true;
+  error = "the eSIG of the benchmark surface could not be built";
+  return false;
 }
 
 bool

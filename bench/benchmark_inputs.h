@@ -2,6 +2,7 @@
 
 #include "bench_options.h"
 
+#include <pcl_isomatch/geodesic_graph.h>
 #include <pcl_isomatch/retrieval/synthetic_shapes.h>
 #include <pcl_isomatch/signature_matrix.h>
 
@@ -66,6 +67,14 @@ public:
   bool
   sampleShape (const std::string &shape, std::size_t points, pcl::PointCloud<pcl::PointNormal> &surface,
                std::string &error);
+
+  /** \brief The eSIG, with the default signature parameters, of the signature shape sampled at
+    * \a points surfels: the graph the shortest-path and quantile benchmarks run on.
+    * \param[out] graph the eSIG
+    * \param[out] error one line, set when false is returned
+    */
+  bool
+  signatureESIG (std::size_t points, GeodesicGraph &graph, std::string &error);
 
   /** \brief The two BM_Match signatures at N reference points, kSignatureSamples surfels, kBins bins.
     * \param[in] reference_points N

@@ -4,9 +4,7 @@
 // copy), on the edge lengths of the eSIG of the 30k-point signature surface, one thread each.
 #include "benchmark_cases.h"
 
-#include <pcl_isomatch/esig_estimation.h>
 #include <pcl_isomatch/impl/esig_estimation.hpp>
-#include <pcl_isomatch/signature_pipeline.h>
 
 #include <benchmark/benchmark.h>
 
@@ -40,21 +38,9 @@ quantileInput (BenchmarkInputs &inputs)
 {
   static const std::unique_ptr<QuantileInput> input = [&inputs] {
     auto built = std::make_unique<QuantileInput> ();
-    pcl::PointCloud<pcl::PointNormal>::Ptr surface (new pcl::PointCloud<pcl::PointNormal>);
-    if (!inputs.sampleShape (inputs.signatureShape (), kSurfacePoints, *surface, built->error))
-      return built;
-    const SignatureParameters defaults;
-    ESIGEstimation<pcl::PointNormal, pcl::PointNormal> esig;
-    esig.setInputCloud (surface);
-    esig.setInputNormals (surface);
-    esig.setKSearch (defaults.k);
-    esig.setMaxNormalAngle (defaults.max_normal_angle);
     GeodesicGraph graph;
-    if (!esig.compute (graph))
-    {
-      built->error = "the eSIG of the benchmark surface could not be built";
+    if (!inputs.signatureESIG (kSurfacePoints, graph, built->error))
       return built;
-    }
     std::vector<GeodesicGraph::Edge> edges;
     graph.getEdges (edges, built->lengths);
     return built;

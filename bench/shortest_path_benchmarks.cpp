@@ -11,9 +11,7 @@
 #include "../src/batched_shortest_paths.h"
 
 #include <pcl_isomatch/detail/shortest_path_search.h>
-#include <pcl_isomatch/esig_estimation.h>
 #include <pcl_isomatch/geodesic_fps.h>
-#include <pcl_isomatch/signature_pipeline.h>
 
 #include <benchmark/benchmark.h>
 
@@ -50,21 +48,9 @@ shortestPathInput (BenchmarkInputs &inputs)
 {
   static const std::unique_ptr<ShortestPathInput> input = [&inputs] {
     auto built = std::make_unique<ShortestPathInput> ();
-    pcl::PointCloud<pcl::PointNormal>::Ptr surface (new pcl::PointCloud<pcl::PointNormal>);
-    if (!inputs.sampleShape (inputs.signatureShape (), kSurfacePoints, *surface, built->error))
-      return built;
-    const SignatureParameters defaults;
-    ESIGEstimation<pcl::PointNormal, pcl::PointNormal> esig;
-    esig.setInputCloud (surface);
-    esig.setInputNormals (surface);
-    esig.setKSearch (defaults.k);
-    esig.setMaxNormalAngle (defaults.max_normal_angle);
     GeodesicGraph graph;
-    if (!esig.compute (graph))
-    {
-      built->error = "the eSIG of the benchmark surface could not be built";
+    if (!inputs.signatureESIG (kSurfacePoints, graph, built->error))
       return built;
-    }
     std::vector<GeodesicGraph::Index> labels, largest;
     std::vector<std::size_t> sizes;
     graph.largestComponent (labels, sizes, largest);

@@ -1,5 +1,5 @@
 // BM_FenceQuantiles and BM_NthElementQuantiles: the quartiles of the eSIG's outlier fence, by the
-// eSIG's own selection (esig_detail::quantiles: values counted by their top bits, each order
+// eSIG's own selection (detail::quantiles: values counted by their top bits, each order
 // statistic selected within its bucket) and by the plain library way (std::nth_element on a
 // copy), on the edge lengths of the eSIG of the 30k-point signature surface, one thread each.
 #include "benchmark_cases.h"
@@ -83,7 +83,7 @@ measure (benchmark::State &state, BenchmarkInputs &inputs, const Quantiles &quan
     benchmark::DoNotOptimize (quartiles);
   }
   // Outside the timing: both ways give the same quartiles, bit for bit.
-  const auto ours = esig_detail::quantiles (input.lengths, kLowQuartile, kHighQuartile);
+  const auto ours = detail::quantiles (input.lengths, kLowQuartile, kHighQuartile);
   const auto plain = nthElementQuantiles (input.lengths, kLowQuartile, kHighQuartile);
   state.counters["values"] = static_cast<double> (input.lengths.size ());
   state.counters["same_bits"] = std::memcmp (&ours.first, &plain.first, sizeof (float)) == 0 &&
@@ -98,7 +98,7 @@ registerQuantileBenchmarks (BenchmarkInputs &inputs)
 {
   benchmark::RegisterBenchmark ("BM_FenceQuantiles", [&inputs] (benchmark::State &state) {
     measure (state, inputs, [] (const std::vector<float> &lengths) {
-      return esig_detail::quantiles (lengths, kLowQuartile, kHighQuartile);
+      return detail::quantiles (lengths, kLowQuartile, kHighQuartile);
     });
   })->Unit (benchmark::kMillisecond);
   benchmark::RegisterBenchmark ("BM_NthElementQuantiles", [&inputs] (benchmark::State &state) {

@@ -209,7 +209,7 @@ def hand_tuned_section(cases, signature):
         return []
     rows = [(f"`{name}`", what, seconds(case["real_s"]), seconds(case["cpu_s"]), runs_note(case))
             for name, what, case in [
-                ("BM_FenceQuantiles", "esig_detail::quantiles (ours): values counted by their top 16 bits, each "
+                ("BM_FenceQuantiles", "detail::quantiles (ours): values counted by their top 16 bits, each "
                                       "order statistic selected within its bucket", ours),
                 ("BM_NthElementQuantiles", "std::nth_element on a copy, once per order statistic (the plain way)",
                  plain)]]

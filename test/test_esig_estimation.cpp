@@ -296,7 +296,7 @@ TEST (ESIGEstimation, FenceQuartilesAreTheSortedOrderStatistics)
           values.push_back (value);
       }
       std::shuffle (values.begin (), values.end (), generator);
-      const auto [q1, q3] = pcl::isomatch::esig_detail::quantiles (values, 0.25, 0.75);
+      const auto [q1, q3] = pcl::isomatch::detail::quantiles (values, 0.25, 0.75);
       std::sort (values.begin (), values.end ());
       EXPECT_EQ (q1, sortedQuantile (values, 0.25)) << size << " values, repeats " << repeats;
       EXPECT_EQ (q3, sortedQuantile (values, 0.75)) << size << " values, repeats " << repeats;

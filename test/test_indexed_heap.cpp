@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-using pcl::isomatch::shortest_path_detail::IndexedHeap;
+using pcl::isomatch::detail::IndexedHeap;
 using Index = IndexedHeap::Index;
 
 namespace

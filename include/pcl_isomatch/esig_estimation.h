@@ -26,7 +26,7 @@ namespace isomatch
   */
 constexpr double kSmallestSurfaceExtent = 1e-15, kLargestSurfaceExtent = 1e15;
 
-namespace esig_detail
+namespace detail
 {
 /** \brief An edge found by the sphere test, before the outlier pruning. */
 struct CandidateEdge
@@ -34,7 +34,7 @@ struct CandidateEdge
   GeodesicGraph::Index from, to;
   float length;
 };
-} // namespace esig_detail
+} // namespace detail
 
 /** \brief The default k of the eSIG: each sphere of influence reaches the 6th nearest neighbour.
   *
@@ -227,7 +227,7 @@ private:
   computeSphereRadii (const std::vector<bool> &searchable) const;
 
   /** \brief The pairs whose spheres intersect and whose normals agree, each once. */
-  std::vector<esig_detail::CandidateEdge>
+  std::vector<detail::CandidateEdge>
   findIntersectingSpheres (const std::vector<Eigen::Vector3f> &unit_normal, const std::vector<float> &radius) const;
 
   PointCloudNConstPtr normals_;

@@ -15,7 +15,7 @@ namespace pcl
 {
 namespace isomatch
 {
-namespace shortest_path_detail
+namespace detail
 {
 /** \brief An 8-ary min-heap of graph vertices keyed by float labels, with decrease-key: each
   * vertex is queued at most once. Inline, so that the runs' loops inline it.
@@ -191,6 +191,6 @@ private:
   /** The slot of each vertex, or kNotQueued. */
   std::vector<Index> position_;
 };
-} // namespace shortest_path_detail
+} // namespace detail
 } // namespace isomatch
 } // namespace pcl

@@ -21,7 +21,7 @@ namespace isomatch
   * minimised over all paths. That value does not depend on the order in which a run settles
   * vertices with equal labels, so every run gives the distances Boost's
   * dijkstra_shortest_paths gives, bit for bit (test_shortest_path_search checks it). The queue
-  * is an 8-ary heap with decrease-key (shortest_path_detail::IndexedHeap); a vertex's arcs are
+  * is an 8-ary heap with decrease-key (detail::IndexedHeap); a vertex's arcs are
   * scanned without branching on each one, and they are prefetched whenever its label drops.
   */
 class ShortestPathSearch
@@ -81,7 +81,7 @@ private:
   checkVertex (Index vertex, const char *method) const;
 
   const GeodesicGraph &graph_;
-  shortest_path_detail::IndexedHeap queue_;
+  detail::IndexedHeap queue_;
   /** Tentative distances of distancesTo. */
   std::vector<float> labels_;
   /** Marks the targets of distancesTo. */

@@ -21,7 +21,7 @@ namespace pcl
 {
 namespace isomatch
 {
-namespace esig_detail
+namespace detail
 {
 /** \brief The quantiles q_low ≤ q_high of \a values, which are ≥ 0 and not NaN, by linear
   * interpolation between order statistics.
@@ -82,7 +82,7 @@ upperFence (const std::vector<CandidateEdge> &edges, float factor)
   const auto [q1, q3] = quantiles (lengths, 0.25, 0.75);
   return q3 + factor * (q3 - q1);
 }
-} // namespace esig_detail
+} // namespace detail
 
 template <typename PointInT, typename PointNT>
 bool
@@ -207,12 +207,12 @@ ESIGEstimation<PointInT, PointNT>::computeSphereRadii (const std::vector<bool> &
 }
 
 template <typename PointInT, typename PointNT>
-std::vector<esig_detail::CandidateEdge>
+std::vector<detail::CandidateEdge>
 ESIGEstimation<PointInT, PointNT>::findIntersectingSpheres (const std::vector<Eigen::Vector3f> &unit_normal,
                                                             const std::vector<float> &radius) const
 {
   using Index = GeodesicGraph::Index;
-  using esig_detail::CandidateEdge;
+  using detail::CandidateEdge;
   const std::size_t n = indices_->size ();
   // k-d tree searches return cloud indices; map them to vertices.
   std::vector<Index> vertex_of;
@@ -340,17 +340,17 @@ ESIGEstimation<PointInT, PointNT>::compute (GeodesicGraph &graph)
   }
 
   prepareSearch (searchable);
-  const std::vector<esig_detail::CandidateEdge> candidates =
+  const std::vector<detail::CandidateEdge> candidates =
       findIntersectingSpheres (unit_normal, computeSphereRadii (searchable));
   grid_ = UniformGrid ();
   point_of_vertex_.clear ();
   vertex_of_point_.clear ();
-  const float fence = esig_detail::upperFence (candidates, fence_factor_);
+  const float fence = detail::upperFence (candidates, fence_factor_);
   std::vector<GeodesicGraph::Edge> edges;
   std::vector<float> lengths;
   detail::reserveOnHugePages (edges, candidates.size ());
   detail::reserveOnHugePages (lengths, candidates.size ());
-  for (const esig_detail::CandidateEdge &edge : candidates)
+  for (const detail::CandidateEdge &edge : candidates)
     if (edge.length <= fence)
     {
       edges.emplace_back (edge.from, edge.to);

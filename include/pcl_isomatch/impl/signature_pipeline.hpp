@@ -21,7 +21,7 @@ namespace pcl
 {
 namespace isomatch
 {
-namespace signature_detail
+namespace detail
 {
 /** \brief Seconds since \a start. */
 inline double
@@ -215,7 +215,7 @@ histograms (const Eigen::MatrixXf &gdm, const RowMajorMatrixXf *surface_distance
   rows.rightCols (spectrum.size ()) = spectrum.replicate (counted.rows (), 1);
   return rows;
 }
-} // namespace signature_detail
+} // namespace detail
 
 template <typename PointInT, typename PointNT>
 bool
@@ -237,7 +237,7 @@ computeSignatureStages (const typename pcl::PointCloud<PointInT>::ConstPtr &clou
             std::to_string (normals ? normals->size () : 0) + " normals; give one normal per point";
     return false;
   }
-  error = signature_detail::checkParameters (parameters, points);
+  error = detail::checkParameters (parameters, points);
   if (!error.empty ())
     return false;
   const auto threads = static_cast<unsigned int> (parameters.threads);
@@ -245,7 +245,7 @@ computeSignatureStages (const typename pcl::PointCloud<PointInT>::ConstPtr &clou
   SignatureResult stages;
   auto start = Clock::now ();
   pcl::IndicesConstPtr usable;
-  error = signature_detail::selectUsablePoints (*cloud, indices, *normals, parameters, usable);
+  error = detail::selectUsablePoints (*cloud, indices, *normals, parameters, usable);
   if (!error.empty ())
     return false;
   pcl::IndicesConstPtr graph_indices = usable ? usable : indices;
@@ -282,7 +282,7 @@ computeSignatureStages (const typename pcl::PointCloud<PointInT>::ConstPtr &clou
   }
   stages.graph_vertices = graph_points;
   stages.graph_edges = graph->getNumberOfEdges ();
-  stages.esig_seconds = signature_detail::secondsSince (start);
+  stages.esig_seconds = detail::secondsSince (start);
 
   start = Clock::now ();
   // Checked here rather than left to GeodesicFPS, whose own PCL_ERROR would make two messages.
@@ -324,18 +324,18 @@ computeSignatureStages (const typename pcl::PointCloud<PointInT>::ConstPtr &clou
   if (graph_indices)
     for (pcl::index_t &reference : stages.reference_indices)
       reference = (*graph_indices)[reference];
-  stages.fps_seconds = signature_detail::secondsSince (start);
+  stages.fps_seconds = detail::secondsSince (start);
 
   start = Clock::now ();
   stages.signature =
-      signature_detail::histograms (stages.gdm, surface_histograms ? &surface_distances : nullptr, parameters, threads);
+      detail::histograms (stages.gdm, surface_histograms ? &surface_distances : nullptr, parameters, threads);
   if (stages.signature.size () == 0)
   {
     error = "the histograms could not be computed from the geodesic distances (see the message above); "
             "check the surface for degenerate or duplicated points";
     return false;
   }
-  stages.histogram_seconds = signature_detail::secondsSince (start);
+  stages.histogram_seconds = detail::secondsSince (start);
   result = std::move (stages);
   return true;
 }

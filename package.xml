@@ -27,6 +27,8 @@
   <test_depend>libboost-graph-dev</test_depend>
   <!-- LEMON's min-cost flow is the independent oracle of the assignment solver's test. -->
   <test_depend>liblemon-dev</test_depend>
+  <!-- clang-format 14 checks that the sources follow .clang-format. -->
+  <test_depend>clang-format-14</test_depend>
 
   <export>
     <build_type>cmake</build_type>

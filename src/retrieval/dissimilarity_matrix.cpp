@@ -110,9 +110,9 @@ computeSpectralDissimilarityMatrix (const std::vector<SpectralSignature> &signat
     for (Eigen::Index j = 0; j < dissimilarity.cols (); ++j)
       if (i != j)
       {
-        // Every pair is comparable: each signature was checked against the first above.
-        spectralGlobalTerms (signatures[static_cast<std::size_t> (i)], signatures[static_cast<std::size_t> (j)],
-                             weights, terms, error);
+        if (!spectralGlobalTerms (signatures[static_cast<std::size_t> (i)], signatures[static_cast<std::size_t> (j)],
+                                  weights, terms, error))
+          return false;
         dissimilarity (i, j) += terms;
       }
   return true;

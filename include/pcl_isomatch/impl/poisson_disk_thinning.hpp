@@ -72,18 +72,14 @@ PoissonDiskThinning<PointT>::applyFilter (pcl::Indices &indices)
     removed_indices_->clear ();
     return;
   }
-  // Each input index is kept or left out, by its position in the input indices.
-  std::vector<bool> is_kept (indices_->size (), false);
-  for (std::size_t position = 0, k = 0; position < indices_->size () && k < kept.size (); ++position)
-    if ((*indices_)[position] == kept[k])
-    {
-      is_kept[position] = true;
-      ++k;
-    }
+  // kept follows the order of the input indices, so one pass over them finds the rest.
   pcl::Indices left_out;
-  for (std::size_t position = 0; position < indices_->size (); ++position)
-    if (!is_kept[position])
-      left_out.push_back ((*indices_)[position]);
+  std::size_t k = 0;
+  for (const pcl::index_t index : *indices_)
+    if (k < kept.size () && index == kept[k])
+      ++k;
+    else
+      left_out.push_back (index);
   if (extract_removed_indices_)
     *removed_indices_ = negative_ ? kept : left_out;
   indices = negative_ ? std::move (left_out) : std::move (kept);

@@ -23,23 +23,6 @@ namespace
 {
 constexpr int kRows = 256;
 
-// The cost matrix as chiSquareCostMatrix computes it, with the kernel of \a set.
-void
-costMatrixWith (detail::InstructionSet set, const RowMajorMatrixXf &x, const RowMajorMatrixXf &y,
-                detail::ChiSquareScratch &scratch, RowMajorMatrixXf &cost)
-{
-  const auto rows = static_cast<int> (x.rows ()), columns = static_cast<int> (y.rows ()),
-             bins = static_cast<int> (x.cols ());
-  detail::groupByBinValue (x.data (), rows, bins, scratch.x_groups);
-  scratch.y_by_bin.resize (static_cast<std::size_t> (bins) * columns);
-  for (int j = 0; j < columns; ++j)
-    for (int k = 0; k < bins; ++k)
-      scratch.y_by_bin[static_cast<std::size_t> (k) * columns + j] = y (j, k);
-  cost.resize (rows, columns);
-  detail::chiSquareKernels (set).cost_matrix (scratch.x_groups, scratch.y_by_bin.data (), columns, cost.data (),
-                                              scratch.terms);
-}
-
 void
 plainCostMatrix (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y, RowMajorMatrixXf &cost)
 {
@@ -90,7 +73,7 @@ registerCostMatrixBenchmarks (BenchmarkInputs &inputs)
                                     RowMajorMatrixXf cost;
                                     for (auto _ : state)
                                     {
-                                      costMatrixWith (set, *x, *y, scratch, cost);
+                                      detail::chiSquareCostMatrix (set, *x, *y, scratch, cost);
                                       benchmark::DoNotOptimize (cost.data ());
                                     }
                                     setCounters (state, *x, *y, cost);

@@ -19,15 +19,15 @@ chiSquareDistance (const float *a, const float *b, int bins)
 }
 
 void
-chiSquareCostMatrix (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y, RowMajorMatrixXf &cost)
+detail::chiSquareCostMatrix (InstructionSet set, const RowMajorMatrixXf &x, const RowMajorMatrixXf &y,
+                             ChiSquareScratch &scratch, RowMajorMatrixXf &cost)
 {
   assert (x.cols () == y.cols ());
   const auto rows = static_cast<int> (x.rows ());
   const auto columns = static_cast<int> (y.rows ());
   const auto bins = static_cast<int> (x.cols ());
 
-  thread_local detail::ChiSquareScratch scratch;
-  detail::groupByBinValue (x.data (), rows, bins, scratch.x_groups);
+  groupByBinValue (x.data (), rows, bins, scratch.x_groups);
   // y transposed (bin-major), so that bin k of every y row is one contiguous run.
   scratch.y_by_bin.resize (static_cast<std::size_t> (bins) * columns);
   for (int j = 0; j < columns; ++j)
@@ -35,8 +35,14 @@ chiSquareCostMatrix (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y, RowMa
       scratch.y_by_bin[static_cast<std::size_t> (k) * columns + j] = y (j, k);
 
   cost.resize (rows, columns);
-  detail::chiSquareKernels (detail::bestInstructionSet ())
-      .cost_matrix (scratch.x_groups, scratch.y_by_bin.data (), columns, cost.data (), scratch.terms);
+  chiSquareKernels (set).cost_matrix (scratch.x_groups, scratch.y_by_bin.data (), columns, cost.data (), scratch.terms);
+}
+
+void
+chiSquareCostMatrix (const RowMajorMatrixXf &x, const RowMajorMatrixXf &y, RowMajorMatrixXf &cost)
+{
+  thread_local detail::ChiSquareScratch scratch;
+  detail::chiSquareCostMatrix (detail::bestInstructionSet (), x, y, scratch, cost);
 }
 
 RowMajorMatrixXf

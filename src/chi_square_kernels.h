@@ -2,6 +2,8 @@
 
 #include "vector_blocks.h"
 
+#include <pcl_isomatch/row_major_matrix.h>
+
 #include <vector>
 
 namespace pcl
@@ -64,6 +66,11 @@ struct ChiSquareScratch
 /** The kernel compiled for \a set; \a set must be one of supportedInstructionSets (). */
 const ChiSquareKernels &
 chiSquareKernels (InstructionSet set);
+
+/** chiSquareCostMatrix (x, y, cost) by the kernel of \a set, in \a scratch's memory. */
+void
+chiSquareCostMatrix (InstructionSet set, const RowMajorMatrixXf &x, const RowMajorMatrixXf &y,
+                     ChiSquareScratch &scratch, RowMajorMatrixXf &cost);
 } // namespace detail
 } // namespace isomatch
 } // namespace pcl

@@ -208,15 +208,11 @@ TEST_P (ChiSquareCostMatrixKernel, EqualsScalarFunction)
             counts ? countHistograms (size.first, bins, rng) : randomHistograms (size.first, bins, rng);
         const RowMajorMatrixXf y =
             counts ? countHistograms (size.second, bins, rng) : randomHistograms (size.second, bins, rng);
-        BinGroups groups;
-        groupByBinValue (x.data (), size.first, bins, groups);
-        std::vector<float> y_by_bin (static_cast<std::size_t> (bins * size.second));
-        for (int j = 0; j < size.second; ++j)
-          for (int k = 0; k < bins; ++k)
-            y_by_bin[static_cast<std::size_t> (k * size.second + j)] = y (j, k);
-        RowMajorMatrixXf cost (size.first, size.second);
-        std::vector<float> terms;
-        chiSquareKernels (set).cost_matrix (groups, y_by_bin.data (), size.second, cost.data (), terms);
+        ChiSquareScratch scratch;
+        RowMajorMatrixXf cost;
+        chiSquareCostMatrix (set, x, y, scratch, cost);
+        ASSERT_EQ (cost.rows (), size.first);
+        ASSERT_EQ (cost.cols (), size.second);
         for (int i = 0; i < size.first; ++i)
           for (int j = 0; j < size.second; ++j)
             ASSERT_EQ (cost (i, j), chiSquareDistance (x.row (i).data (), y.row (j).data (), bins))

@@ -58,6 +58,7 @@ add_library(pcl_isomatch
   src/shortest_path_search.cpp
   src/signature_matching.cpp
   src/signature_matrix.cpp
+  src/signature_parameters.cpp
   src/signature_pipeline.cpp
   src/signature_source.cpp
   src/spectral_descriptors.cpp
@@ -68,6 +69,7 @@ add_library(pcl_isomatch
   src/surface_loading.cpp
   src/surfel_sampling.cpp
   src/sweep_kernels.cpp
+  src/text_values.cpp
   src/uniform_grid.cpp
   src/value_range.cpp)
 add_library(pcl_isomatch::pcl_isomatch ALIAS pcl_isomatch)

@@ -9,5 +9,8 @@ template class pcl::isomatch::GDMHistogramSignature<pcl::PointNormal, pcl::Point
 template class pcl::isomatch::GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal,
                                                     pcl::isomatch::GDMHistogram<32>>;
 template class pcl::isomatch::GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal,
+                                                    pcl::isomatch::GDMHistogram<48>>;
+template class pcl::isomatch::GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal,
                                                     pcl::isomatch::GDMHistogram<64>>;
 template class pcl::isomatch::GDMHistogramSignature<pcl::PointXYZ, pcl::Normal, pcl::isomatch::GDMHistogram<16>>;
+template class pcl::isomatch::GDMHistogramSignature<pcl::PointXYZ, pcl::Normal, pcl::isomatch::GDMHistogram<48>>;

@@ -5,4 +5,5 @@
 template class pcl::isomatch::HistogramCorrespondenceEstimation<pcl::isomatch::GDMHistogram<8>>;
 template class pcl::isomatch::HistogramCorrespondenceEstimation<pcl::isomatch::GDMHistogram<16>>;
 template class pcl::isomatch::HistogramCorrespondenceEstimation<pcl::isomatch::GDMHistogram<32>>;
+template class pcl::isomatch::HistogramCorrespondenceEstimation<pcl::isomatch::GDMHistogram<48>>;
 template class pcl::isomatch::HistogramCorrespondenceEstimation<pcl::isomatch::GDMHistogram<64>>;

@@ -46,7 +46,7 @@ estimationFor (const Cloud::ConstPtr &cloud)
 }
 
 GeodesicGraph
-buildESIG (const Cloud::ConstPtr &cloud, float max_normal_angle = pcl::isomatch::kDefaultMaxNormalAngle,
+buildESIG (const Cloud::ConstPtr &cloud, float max_normal_angle = pcl::isomatch::kPaperMaxNormalAngle,
            unsigned threads = 0)
 {
   Estimation esig = estimationFor (cloud);
@@ -347,8 +347,8 @@ TEST (ESIGEstimation, FlippedNormalsDoNotCutEdges)
 TEST (ESIGEstimation, SameGraphForAnyThreadCount)
 {
   const Cloud::Ptr cloud = sampleSphere (5000, 13);
-  const EdgeList one = edgesOf (buildESIG (cloud, pcl::isomatch::kDefaultMaxNormalAngle, 1));
-  const EdgeList three = edgesOf (buildESIG (cloud, pcl::isomatch::kDefaultMaxNormalAngle, 3));
+  const EdgeList one = edgesOf (buildESIG (cloud, pcl::isomatch::kPaperMaxNormalAngle, 1));
+  const EdgeList three = edgesOf (buildESIG (cloud, pcl::isomatch::kPaperMaxNormalAngle, 3));
   EXPECT_EQ (one.edges, three.edges);
   EXPECT_EQ (one.weights, three.weights);
 }

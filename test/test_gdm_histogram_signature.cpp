@@ -17,6 +17,7 @@
 #include <memory>
 #include <random>
 #include <set>
+#include <type_traits>
 #include <vector>
 
 using namespace pcl::isomatch;
@@ -303,12 +304,12 @@ TEST (GDMHistograms, RejectsInvalidInput)
 TEST (GDMHistogramSignature, OutputsNHistogramsOfBBinsSummingToOne)
 {
   GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal, GDMHistogram<32>> signature;
+  SignatureParameters paper = paperSignatureParameters ();
+  paper.bins = 32;
+  signature.setParameters (paper);
   signature.setInputCloud (ellipsoid ());
   signature.setInputNormals (ellipsoid ());
   signature.setNumberOfReferencePoints (40);
-  signature.setHistogramSource (HistogramSource::REFERENCE_POINTS); // the paper's method
-  signature.setHistogramRange (HistogramRange::MAXIMUM);
-  signature.setMaxNormalAngle (kDefaultMaxNormalAngle);
   pcl::PointCloud<GDMHistogram<32>> output;
   signature.compute (output);
   ASSERT_EQ (output.size (), 40u);
@@ -337,13 +338,11 @@ TEST (GDMHistogramSignature, FeatureAndPipelineGiveTheSameSignature)
   for (const SamplingMethod method : {SamplingMethod::FARTHEST_POINT, SamplingMethod::UNIFORM})
   {
     const SignatureParameters parameters = smallSignature (method);
-    GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal> feature;
+    GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal, GDMHistogram<16>> feature;
+    feature.setParameters (paperSignatureParameters ());
     feature.setInputCloud (ellipsoid ());
     feature.setInputNormals (ellipsoid ());
     feature.setNumberOfReferencePoints (parameters.reference_points);
-    feature.setHistogramSource (HistogramSource::REFERENCE_POINTS); // the paper's method
-    feature.setHistogramRange (HistogramRange::MAXIMUM);
-    feature.setMaxNormalAngle (kDefaultMaxNormalAngle);
     feature.setSamplingMethod (method);
     feature.setSeed (parameters.seed);
     pcl::PointCloud<GDMHistogram<16>> output;
@@ -366,13 +365,11 @@ TEST (GDMHistogramSignature, SeparateNormalsGiveTheSameSignature)
     points->push_back (pcl::PointXYZ (s.x, s.y, s.z));
     normals->push_back (pcl::Normal (s.normal_x, s.normal_y, s.normal_z));
   }
-  GDMHistogramSignature<pcl::PointXYZ, pcl::Normal> feature;
+  GDMHistogramSignature<pcl::PointXYZ, pcl::Normal, GDMHistogram<16>> feature;
+  feature.setParameters (paperSignatureParameters ());
   feature.setInputCloud (points);
   feature.setInputNormals (normals);
   feature.setNumberOfReferencePoints (smallSignature ().reference_points);
-  feature.setHistogramSource (HistogramSource::REFERENCE_POINTS); // the paper's method
-  feature.setHistogramRange (HistogramRange::MAXIMUM);
-  feature.setMaxNormalAngle (kDefaultMaxNormalAngle);
   pcl::PointCloud<GDMHistogram<16>> output;
   feature.compute (output);
   EXPECT_TRUE (toSignatureMatrix (output) == signatureOf (ellipsoid (), smallSignature ()).signature);
@@ -443,14 +440,12 @@ TEST (GDMHistogramSignature, IndicesSelectTheShape)
     first_half->push_back (i);
     half->push_back ((*ellipsoid ())[i]);
   }
-  GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal> feature;
+  GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal, GDMHistogram<16>> feature;
+  feature.setParameters (paperSignatureParameters ());
   feature.setInputCloud (ellipsoid ());
   feature.setInputNormals (ellipsoid ());
   feature.setIndices (first_half);
   feature.setNumberOfReferencePoints (smallSignature ().reference_points);
-  feature.setHistogramSource (HistogramSource::REFERENCE_POINTS); // the paper's method
-  feature.setHistogramRange (HistogramRange::MAXIMUM);
-  feature.setMaxNormalAngle (kDefaultMaxNormalAngle);
   pcl::PointCloud<GDMHistogram<16>> output;
   feature.compute (output);
   const SignatureResult expected = signatureOf (half, smallSignature ());
@@ -460,8 +455,8 @@ TEST (GDMHistogramSignature, IndicesSelectTheShape)
 
 TEST (GDMHistogramSignature, ErrorsGiveAnEmptyOutput)
 {
-  const auto expectEmpty = [] (GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal> &feature) {
-    pcl::PointCloud<GDMHistogram<16>> output;
+  const auto expectEmpty = [] (auto &feature) {
+    pcl::PointCloud<typename std::remove_reference_t<decltype (feature)>::PointCloudOut::PointType> output;
     output.resize (3);
     output.is_dense = true;
     feature.compute (output);
@@ -490,6 +485,11 @@ TEST (GDMHistogramSignature, ErrorsGiveAnEmptyOutput)
   feature.setRadiusSearch (0.0);
   feature.setSearchSurface (sampleEllipsoid (4000, 22));
   expectEmpty (feature);
+  // The default rows do not fit 16 values: refused, not cut.
+  GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal, GDMHistogram<16>> narrow;
+  narrow.setInputCloud (ellipsoid ());
+  narrow.setInputNormals (ellipsoid ());
+  expectEmpty (narrow);
 }
 
 TEST (SignaturePipeline, ReportsErrorsInOneLine)
@@ -514,7 +514,7 @@ TEST (SignaturePipeline, ReportsErrorsInOneLine)
   parameters.reference_points = 1;
   EXPECT_NE (failure (ellipsoid (), parameters).find ("reference points"), std::string::npos);
   parameters.reference_points = 4000;
-  parameters.max_normal_angle = 0.f; // no edge passes: every point is its own component
+  parameters.max_normal_angle = 1e-6f; // no edge passes: every point is its own component
   EXPECT_NE (failure (ellipsoid (), parameters).find ("largest connected part"), std::string::npos);
   parameters = smallSignature ();
   parameters.threads = -1;
@@ -586,13 +586,11 @@ TEST (SignaturePipeline, LargerCloudsAreThinnedBeforeTheGraph)
     EXPECT_TRUE (std::binary_search (subset->begin (), subset->end (), r)) << r;
 
   // The Feature thins the same way.
-  GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal> feature;
+  GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal, GDMHistogram<16>> feature;
+  feature.setParameters (paperSignatureParameters ());
   feature.setInputCloud (ellipsoid ());
   feature.setInputNormals (ellipsoid ());
   feature.setNumberOfReferencePoints (parameters.reference_points);
-  feature.setHistogramSource (HistogramSource::REFERENCE_POINTS); // the paper's method
-  feature.setHistogramRange (HistogramRange::MAXIMUM);
-  feature.setMaxNormalAngle (kDefaultMaxNormalAngle);
   feature.setMaxGraphPoints (1500);
   EXPECT_EQ (feature.getMaxGraphPoints (), 1500u);
   pcl::PointCloud<GDMHistogram<16>> output;
@@ -645,7 +643,7 @@ TEST (SignaturePipeline, RejectsAGraphSmallerThanTheReferencePoints)
   SignatureResult result;
   std::string error;
   EXPECT_FALSE (computeSignature (ellipsoid (), parameters, result, error));
-  EXPECT_NE (error.find ("graph points"), std::string::npos) << error;
+  EXPECT_NE (error.find ("graph_points = 47"), std::string::npos) << error;
 }
 
 TEST (SignaturePipeline, PaperParametersGiveThePaperHistograms)
@@ -763,31 +761,29 @@ TEST (SignaturePipeline, LocalBinsAndCentralityNeedTheSurfaceVariant)
   SignatureResult result;
   std::string error;
   EXPECT_FALSE (computeSignature (ellipsoid (), parameters, result, error));
-  EXPECT_NE (error.find ("local histograms"), std::string::npos) << error;
+  EXPECT_NE (error.find ("local_bins = 4"), std::string::npos) << error;
   parameters.local_bins = 0;
   parameters.centrality_classes = 2;
   EXPECT_FALSE (computeSignature (ellipsoid (), parameters, result, error));
-  EXPECT_NE (error.find ("centrality classes"), std::string::npos) << error;
+  EXPECT_NE (error.find ("centrality = 2"), std::string::npos) << error;
   parameters.centrality_classes = 0;
   parameters.spectrum_values = 3;
   EXPECT_FALSE (computeSignature (ellipsoid (), parameters, result, error));
-  EXPECT_NE (error.find ("spectrum values"), std::string::npos) << error;
+  EXPECT_NE (error.find ("spectrum = 3"), std::string::npos) << error;
 }
 
-TEST (GDMHistogramSignature, DefaultsAreThePipelinesDefaults)
+TEST (GDMHistogramSignature, DefaultsAreThePipelinesAndTheApps)
 {
+  // The apps' defaults are SignatureParameters' (test_signature_option_parsing), so the Feature
+  // without a setter computes what `pcl_isomatch_signature -method gdm` computes.
   GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal> feature;
-  EXPECT_EQ (feature.getHistogramSource (), SignatureParameters ().histogram_source);
-  EXPECT_EQ (feature.getHistogramRange (), SignatureParameters ().histogram_range);
+  EXPECT_EQ (describeSignatureParameters (feature.getParameters ()), describeSignatureParameters ({}));
   feature.setInputCloud (ellipsoid ());
   feature.setInputNormals (ellipsoid ());
-  feature.setNumberOfReferencePoints (48);
-  pcl::PointCloud<GDMHistogram<16>> output;
+  pcl::PointCloud<GDMHistogram<kDefaultSignatureColumns>> output;
   feature.compute (output);
-  SignatureParameters parameters;
-  parameters.reference_points = 48;
-  parameters.local_bins = 0; // the Feature's rows hold B bins alone
-  parameters.centrality_classes = 0;
-  parameters.spectrum_values = 0;
-  EXPECT_TRUE (toSignatureMatrix (output) == signatureOf (ellipsoid (), parameters).signature);
+  const SignatureResult pipeline = signatureOf (ellipsoid (), SignatureParameters ());
+  ASSERT_EQ (pipeline.signature.cols (), kDefaultSignatureColumns);
+  EXPECT_TRUE (toSignatureMatrix (output) == pipeline.signature);
+  EXPECT_EQ (feature.getReferenceIndices (), pipeline.reference_indices);
 }

@@ -1,12 +1,11 @@
 #include "command_line.h"
 
+#include <pcl_isomatch/detail/text_values.h>
+
 #include <pcl/console/parse.h>
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
 #include <limits>
 
 namespace pcl
@@ -48,16 +47,9 @@ parseInteger (int argc, char **argv, const char *option, Integer &value, std::st
     return true;
   if (text == nullptr)
     return false;
-  errno = 0;
-  char *end = nullptr;
-  const long long parsed = std::strtoll (text, &end, 10);
-  const bool in_range = parsed >= static_cast<long long> (std::numeric_limits<Integer>::min ()) &&
-                        static_cast<unsigned long long> (parsed) <=
-                            static_cast<unsigned long long> (std::numeric_limits<Integer>::max ());
-  if (end == text || *end != '\0' || errno == ERANGE || !in_range)
+  if (!detail::parseWholeInteger (text, value))
     return malformed (option, text, std::numeric_limits<Integer>::is_signed ? "an integer" : "a non-negative integer",
                       error);
-  value = static_cast<Integer> (parsed);
   return true;
 }
 } // namespace
@@ -89,11 +81,8 @@ parseOption (int argc, char **argv, const char *option, double &value, std::stri
     return true;
   if (text == nullptr)
     return false;
-  char *end = nullptr;
-  const double parsed = std::strtod (text, &end);
-  if (end == text || *end != '\0' || !std::isfinite (parsed))
+  if (!detail::parseFiniteNumber (text, value))
     return malformed (option, text, "a finite number", error);
-  value = parsed;
   return true;
 }
 

@@ -50,13 +50,19 @@ struct CandidateEdge
   */
 constexpr int kDefaultESIGNeighbours = 6;
 
-/** \brief The default largest angle between the unsigned surfel normals of an eSIG edge: 60°.
+/** \brief The paper's largest angle between the unsigned surfel normals of an eSIG edge: 60°.
   *
   * Neighbouring surfels of a smooth, densely sampled surface differ by a few degrees; faces of a
   * coarse mesh meeting at a crease by up to a few tens. 60° keeps those edges, yet cuts edges
   * between nearly perpendicular sheets that pass close to each other (a hand touching a hip).
   */
-constexpr float kDefaultMaxNormalAngle = static_cast<float> (M_PI / 3.0);
+constexpr float kPaperMaxNormalAngle = static_cast<float> (M_PI / 3.0);
+
+/** \brief The default largest angle between the unsigned surfel normals of an eSIG edge: 30°,
+  * stricter than the paper's kPaperMaxNormalAngle. On TOSCA-76 it cuts more of the edges that
+  * join touching parts of a shape (docs/PARAMETER_STUDY.md). Every class and app shares it.
+  */
+constexpr float kDefaultMaxNormalAngle = static_cast<float> (30.0 * M_PI / 180.0);
 
 /** \brief The default fence factor of the edge-length outlier test: Tukey's 1.5. */
 constexpr float kDefaultFenceFactor = 1.5f;
@@ -145,7 +151,7 @@ public:
   }
 
   /** \brief Set the largest unsigned angle between the normals of two joined points.
-      * \param[in] radians from 0; π/2 or more disables the test (default kDefaultMaxNormalAngle)
+      * \param[in] radians from 0; π/2 or more disables the test (default kDefaultMaxNormalAngle, 30°)
       */
   void
   setMaxNormalAngle (float radians)

@@ -17,25 +17,26 @@ namespace isomatch
   * (Ruggeri & Saupe 2008, "Isometry-invariant matching of point set surfaces", §3–§5).
   *
   * The input cloud (restricted to the indices, if any) with its normals is one shape, thinned to
-  * at most getMaxGraphPoints () points when larger. Its eSIG approximates geodesics; N reference points are chosen on it (farthest point or uniform
-  * sampling); their N×N geodesic distance matrix is normalised; and each row becomes a
-  * histogram of B = PointOutT::descriptorSize () bins. The output is N points (width N,
-  * height 1), one histogram per reference point in the order of selection. The signature is
-  * invariant to rigid motions, uniform scaling and, up to the eSIG's accuracy, isometric bending.
+  * at most getMaxGraphPoints () points when larger. Its eSIG approximates geodesics; N reference
+  * points are chosen on it (farthest point or uniform sampling); and each becomes one row of
+  * signatureColumns () values: the histogram of its geodesic distances, then any local bins and
+  * spectrum values (SignatureParameters). The output is N points (width N, height 1), in the
+  * order of selection. The signature is invariant to rigid motions, uniform scaling and, up to
+  * the eSIG's accuracy, isometric bending.
   *
-  * setHistogramSource (HistogramSource::REFERENCE_POINTS) with
-  * setHistogramRange (HistogramRange::MAXIMUM) gives the paper's method exactly; the default
-  * counts the distances to every surface point (see HistogramSource). The output holds B bins
-  * per row, so the local bins and centrality classes of SignatureParameters (wider rows) are
-  * left to computeSignature ().
+  * The settings are SignatureParameters, with its defaults: the Feature computes exactly what
+  * computeSignature () and the apps (`pcl_isomatch_signature -method gdm`) compute for the same
+  * settings, and the default point type holds the default rows. PointOutT must hold exactly
+  * signatureColumns () values; compute () refuses another with a PCL_ERROR rather than cut or
+  * pad rows. setParameters (paperSignatureParameters ()) with PointOutT = GDMHistogram<16> is
+  * the paper's method exactly.
   *
-  * A global descriptor: setKSearch () sets the eSIG's k (default kDefaultESIGNeighbours), a
-  * search structure given with setSearchMethod () serves the eSIG's neighbour queries (without
-  * one, the eSIG's own grid gives the same graph), and a radius must not be set.
-  * A search surface other than the input is not supported. The stages are those of
-  * computeSignature (), so both give the same signature for the same settings.
+  * A global descriptor: setKSearch () sets the eSIG's k, a search structure given with
+  * setSearchMethod () serves the eSIG's neighbour queries (without one, the eSIG's own grid
+  * gives the same graph), and a radius must not be set. A search surface other than the input
+  * is not supported.
   */
-template <typename PointInT, typename PointNT, typename PointOutT = GDMHistogram<16>>
+template <typename PointInT, typename PointNT, typename PointOutT = GDMHistogram<kDefaultSignatureColumns>>
 class GDMHistogramSignature : public pcl::FeatureFromNormals<PointInT, PointNT, PointOutT>
 {
 public:
@@ -46,12 +47,32 @@ public:
   GDMHistogramSignature ()
   {
     feature_name_ = "GDMHistogramSignature";
-    k_ = kDefaultESIGNeighbours;
+    k_ = parameters_.k;
     search_radius_ = 0;
   }
 
+  /** \brief Set every setting at once, e.g. paperSignatureParameters (); k also becomes the
+      * Feature's setKSearch ().
+      * \param[in] parameters the settings, checked by compute () (SignatureParameters::validate)
+      */
+  void
+  setParameters (const SignatureParameters &parameters)
+  {
+    parameters_ = parameters;
+    k_ = parameters.k;
+  }
+
+  /** \brief The settings compute () uses, with k from setKSearch (). */
+  SignatureParameters
+  getParameters () const
+  {
+    SignatureParameters parameters = parameters_;
+    parameters.k = k_;
+    return parameters;
+  }
+
   /** \brief Set the number N of reference points, and of output histograms.
-      * \param[in] n at least 2 (default 256)
+      * \param[in] n at least 2 (default GeodesicFPS::kDefaultReferencePoints)
       */
   void
   setNumberOfReferencePoints (int n)
@@ -83,7 +104,7 @@ public:
   }
 
   /** \brief Set the largest unsigned angle between the normals of two eSIG neighbours.
-      * \param[in] radians from 0; π/2 or more disables the test (default kDefaultMaxNormalAngle)
+      * \param[in] radians from 0; π/2 or more disables the test (default kDefaultMaxNormalAngle, 30°)
       */
   void
   setMaxNormalAngle (float radians)
@@ -191,7 +212,7 @@ public:
     return last_.gdm;
   }
 
-  /** \brief Compute the signature: N histograms, or an empty cloud (after a PCL_ERROR).
+  /** \brief Compute the signature: N rows, or an empty cloud (after a PCL_ERROR).
       * \param[out] output the signature, one point per reference point
       */
   void

@@ -33,7 +33,7 @@ namespace isomatch
   * would pull in pcl_registration and a FLANN instantiation for histogram points for nothing.
   *
   * PointT needs a `float histogram[]` field and a static `descriptorSize ()`, as
-  * GDMHistogram<B> and pcl::Histogram<N> have. GDMHistogram<8>, <16>, <32> and <64> are
+  * GDMHistogram<B> and pcl::Histogram<N> have. GDMHistogram<8>, <16>, <32>, <48> and <64> are
   * instantiated in the library; include the impl header for other types.
   */
 template <typename PointT>

@@ -8,11 +8,13 @@ namespace pcl
 namespace isomatch
 {
 /** \brief One row of a shape's GDM signature: the normalised histogram of the geodesic distances
-  * from one reference point to all others (Ruggeri & Saupe 2008, §5).
+  * from one reference point to all others (Ruggeri & Saupe 2008, §5), followed by any local bins
+  * and spectrum values (SignatureParameters).
   *
-  * The number of bins is a template parameter, as in pcl::Histogram<N>; the field is named
+  * The number of values is a template parameter, as in pcl::Histogram<N>; the field is named
   * `gdm_histogram`, so a signature .pcd cannot be mistaken for another descriptor's file.
-  * GDMHistogram<8>, <16> (the paper's default), <32> and <64> are registered with PCL.
+  * GDMHistogram<8>, <16> (the paper's rows), <32>, <48> (the default rows,
+  * kDefaultSignatureColumns) and <64> are registered with PCL.
   */
 template <int Bins>
 struct GDMHistogram
@@ -25,9 +27,6 @@ struct GDMHistogram
     return Bins;
   }
 };
-
-/** \brief The bin counts for which GDMHistogram is registered and instantiated. */
-constexpr int kRegisteredBinCounts[] = {8, 16, 32, 64};
 
 /** \brief A shape's Laplace–Beltrami spectrum, ShapeDNA (Reuter et al. 2006): its K smallest
   * non-zero eigenvalues, ascending (LaplaceBeltramiSpectrum). The field is `shapedna`;
@@ -82,6 +81,7 @@ struct WaveKernelSignature
 POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<8>, (float[8], histogram, gdm_histogram))
 POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<16>, (float[16], histogram, gdm_histogram))
 POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<32>, (float[32], histogram, gdm_histogram))
+POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<48>, (float[48], histogram, gdm_histogram))
 POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<64>, (float[64], histogram, gdm_histogram))
 POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::ShapeDNASpectrum<20>, (float[20], histogram, shapedna))
 POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::ShapeDNASpectrum<30>, (float[30], histogram, shapedna))

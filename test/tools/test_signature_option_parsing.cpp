@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <string>
 #include <vector>
 
@@ -25,11 +27,8 @@ TEST (SignatureOptions, DefaultsAreTheLibrarys)
   SignatureOptions options;
   std::string error;
   ASSERT_TRUE (parse ({}, options, error)) << error;
-  const SignatureParameters defaults;
-  EXPECT_EQ (options.signature.histogram_source, defaults.histogram_source);
-  EXPECT_EQ (options.signature.histogram_range, defaults.histogram_range);
-  EXPECT_EQ (options.signature.local_bins, defaults.local_bins);
-  EXPECT_EQ (options.signature.max_graph_points, kDefaultMaxGraphPoints);
+  EXPECT_EQ (describeSignatureParameters (options.signature), describeSignatureParameters (SignatureParameters ()));
+  EXPECT_EQ (options.signature.threads, SignatureParameters ().threads);
 }
 
 TEST (SignatureOptions, PaperVariantIsThePapersMethod)
@@ -41,7 +40,7 @@ TEST (SignatureOptions, PaperVariantIsThePapersMethod)
   EXPECT_EQ (options.signature.histogram_source, paper.histogram_source);
   EXPECT_EQ (options.signature.histogram_range, paper.histogram_range);
   EXPECT_EQ (options.signature.max_normal_angle, paper.max_normal_angle);
-  EXPECT_EQ (paper.max_normal_angle, kDefaultMaxNormalAngle);
+  EXPECT_EQ (paper.max_normal_angle, kPaperMaxNormalAngle);
   EXPECT_EQ (describeSignatureParameters (options.signature), describeSignatureParameters (paper));
 }
 
@@ -143,4 +142,40 @@ TEST (SignatureOptions, ParsedOptionsDefaultToTheSpectralMethodWithItsOwnReferen
   const char *unknown[] = {"app", "-method", "dna"};
   EXPECT_FALSE (parseSignatureOptions (3, const_cast<char **> (unknown), refused, error, MethodOption::ACCEPTED));
   EXPECT_EQ (error, "option -method must be spectral, spectral_size, gdm or paper; see -h");
+}
+
+TEST (SignatureOptions, TheOptionsAreTheLibrarysSettingTable)
+{
+  const std::vector<std::string> names = signatureOptionNames ();
+  testing::internal::CaptureStdout ();
+  printSignatureOptionsHelp ();
+  const std::string help = testing::internal::GetCapturedStdout ();
+  for (const SignatureParameterField &field : signatureParameterFields ())
+  {
+    const std::string option = "-" + std::string (field.name);
+    EXPECT_NE (std::find (names.begin (), names.end (), option), names.end ()) << option;
+    EXPECT_NE (help.find ("    " + option + " X"), std::string::npos) << option;
+    // With a spectral method the GDM signature's own settings are refused, the shared ones taken.
+    SignatureOptions options;
+    std::string error;
+    const std::string value = field.value (SignatureParameters ());
+    const char *words[] = {"app", option.c_str (), value.c_str ()};
+    EXPECT_EQ (parseSignatureOptions (3, const_cast<char **> (words), options, error, MethodOption::ACCEPTED),
+               !field.gdm_only)
+        << option << ": " << error;
+  }
+}
+
+TEST (SignatureOptions, RefusalsNameTheOptionOfTheLibrarysRule)
+{
+  SignatureOptions options;
+  std::string error;
+  ASSERT_FALSE (parse ({"-n", "8", "-spectrum", "9"}, options, error));
+  const ParameterProblem problem = [] {
+    SignatureParameters parameters;
+    parameters.reference_points = 8;
+    parameters.spectrum_values = 9;
+    return parameters.validate ();
+  }();
+  EXPECT_EQ (error, "option -" + problem.field + " must be " + problem.requirement + "; see -h");
 }

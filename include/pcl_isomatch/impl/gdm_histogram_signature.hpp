@@ -43,14 +43,17 @@ GDMHistogramSignature<PointInT, PointNT, PointOutT>::computeFeature (PointCloudO
                getClassName ().c_str ());
     return;
   }
-  SignatureParameters parameters = parameters_;
-  parameters.k = k_;
-  parameters.bins = PointOutT::descriptorSize ();
-  // A point type holds B bins: the wider rows of local bins or centrality classes are
-  // computeSignature's alone.
-  parameters.local_bins = 0;
-  parameters.centrality_classes = 0;
-  parameters.spectrum_values = 0;
+  const SignatureParameters parameters = getParameters ();
+  if (signatureColumns (parameters) != PointOutT::descriptorSize ())
+  {
+    PCL_ERROR ("[pcl::isomatch::%s::compute] the settings give rows of %d values (%d bins, %d centrality classes, "
+               "%d local bins, %d spectrum values), but the output point type holds %d; use "
+               "GDMHistogram<%d> or settings whose rows fit it.\n",
+               getClassName ().c_str (), signatureColumns (parameters), parameters.bins, parameters.centrality_classes,
+               parameters.local_bins, parameters.spectrum_values, PointOutT::descriptorSize (),
+               signatureColumns (parameters));
+    return;
+  }
   std::string error;
   SignatureResult result;
   if (!computeSignatureStages<PointInT, PointNT> (input_, fake_indices_ ? pcl::IndicesConstPtr () : indices_, normals_,

@@ -34,35 +34,14 @@ secondsSince (std::chrono::steady_clock::time_point start)
 inline std::string
 checkParameters (const SignatureParameters &parameters, std::size_t points)
 {
-  if (parameters.k < 1 || static_cast<std::size_t> (parameters.k) >= points)
-    return "k = " + std::to_string (parameters.k) + " must be at least 1 and below the number of points (" +
-           std::to_string (points) + ")";
-  if (!(parameters.max_normal_angle >= 0.f))
-    return "the maximal normal angle must be at least 0 radians";
-  if (parameters.reference_points < 2)
-    return "at least 2 reference points are needed (a histogram describes the distances to the others), got " +
-           std::to_string (parameters.reference_points);
-  if (parameters.bins < 1)
-    return "at least 1 histogram bin is needed, got " + std::to_string (parameters.bins);
-  if (parameters.local_bins < 0 ||
-      (parameters.local_bins > 0 && parameters.histogram_source != HistogramSource::SURFACE))
-    return "local histograms (" + std::to_string (parameters.local_bins) +
-           " bins) need a non-negative count and the surface histograms (-variant surface)";
-  if (parameters.centrality_classes < 0 ||
-      (parameters.centrality_classes > 1 && parameters.histogram_source != HistogramSource::SURFACE))
-    return "centrality classes (" + std::to_string (parameters.centrality_classes) +
-           ") need a non-negative count and the surface histograms (-variant surface)";
-  if (parameters.spectrum_values < 0 || parameters.spectrum_values > parameters.reference_points ||
-      (parameters.spectrum_values > 0 && parameters.histogram_source != HistogramSource::SURFACE))
-    return "spectrum values (" + std::to_string (parameters.spectrum_values) +
-           ") need a count from 0 to N and the surface histograms (-variant surface)";
-  if (parameters.threads < 0)
-    return "the number of threads must be at least 0 (0: one per processor), got " +
-           std::to_string (parameters.threads);
-  if (parameters.max_graph_points != 0 &&
-      parameters.max_graph_points < std::max<std::size_t> (parameters.reference_points, parameters.k + 1))
-    return "the largest number of graph points (" + std::to_string (parameters.max_graph_points) +
-           ") must be 0 (no thinning) or at least the number of reference points and above k";
+  if (const ParameterProblem problem = parameters.validate ())
+  {
+    const SignatureParameterField *field = findSignatureParameterField (problem.field);
+    return "the setting " + problem.field + " = " + field->value (parameters) + " must be " + problem.requirement;
+  }
+  if (static_cast<std::size_t> (parameters.k) >= points)
+    return "k = " + std::to_string (parameters.k) + " must be below the number of points (" + std::to_string (points) +
+           ")";
   return {};
 }
 

@@ -9,7 +9,9 @@
 int
 main ()
 {
-  using Signature = pcl::PointCloud<pcl::isomatch::GDMHistogram<16>>;
+  // The default rows: 16 bins, 16 local bins and 16 spectrum values, as the apps write them.
+  using Row = pcl::isomatch::GDMHistogram<pcl::isomatch::kDefaultSignatureColumns>;
+  using Signature = pcl::PointCloud<Row>;
   pcl::PointCloud<pcl::PointNormal>::Ptr sphere (new pcl::PointCloud<pcl::PointNormal>);
   // A Fibonacci lattice: evenly spread points with their exact outward normals.
   const int count = 4000;
@@ -37,7 +39,7 @@ main ()
     return 1;
   }
 
-  pcl::isomatch::HistogramCorrespondenceEstimation<pcl::isomatch::GDMHistogram<16>> matcher;
+  pcl::isomatch::HistogramCorrespondenceEstimation<Row> matcher;
   matcher.setInputSource (signature);
   matcher.setInputTarget (signature);
   pcl::Correspondences correspondences;

@@ -60,7 +60,7 @@ checkSignature (const pcl::isomatch::SignatureResult &result, const pcl::isomatc
   using pcl::isomatch::fuzz::require;
   const auto &signature = result.signature;
   require (signature.rows () == parameters.reference_points &&
-               signature.cols () == parameters.bins + parameters.local_bins + parameters.spectrum_values,
+               signature.cols () == pcl::isomatch::signatureColumns (parameters),
            "N rows of B bins, the local bins and the spectrum values");
   require (signature.allFinite () && (signature.array () >= 0.f).all (), "finite, non-negative bins");
   for (Eigen::Index i = 0; i < signature.rows (); ++i)
@@ -107,7 +107,8 @@ LLVMFuzzerTestOneInput (const std::uint8_t *data, std::size_t size)
   parameters.k = 1 + data[2] % 8;
   parameters.sampling =
       (data[3] & 1) ? pcl::isomatch::SamplingMethod::UNIFORM : pcl::isomatch::SamplingMethod::FARTHEST_POINT;
-  const float angles[] = {0.f, 0.5f, static_cast<float> (M_PI / 2), static_cast<float> (M_PI)};
+  // The smallest angle joins (almost) no surfels: the graph falls apart.
+  const float angles[] = {1e-6f, 0.5f, static_cast<float> (M_PI / 2), static_cast<float> (M_PI)};
   parameters.max_normal_angle = angles[(data[3] >> 2) & 3];
   parameters.seed = data[4];
   const auto cloud = cloudFromBytes (data + kHeaderBytes, size - kHeaderBytes, (data[3] & 2) != 0);

@@ -1,16 +1,13 @@
 #include <pcl_isomatch/gdm_histogram_signature.h>
 #include <pcl_isomatch/impl/gdm_histogram_signature.hpp>
 
+#include <pcl/impl/instantiate.hpp>
 #include <pcl/point_types.h>
 
-template class pcl::isomatch::GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal, pcl::isomatch::GDMHistogram<8>>;
-template class pcl::isomatch::GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal,
-                                                    pcl::isomatch::GDMHistogram<16>>;
-template class pcl::isomatch::GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal,
-                                                    pcl::isomatch::GDMHistogram<32>>;
-template class pcl::isomatch::GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal,
-                                                    pcl::isomatch::GDMHistogram<48>>;
-template class pcl::isomatch::GDMHistogramSignature<pcl::PointNormal, pcl::PointNormal,
-                                                    pcl::isomatch::GDMHistogram<64>>;
-template class pcl::isomatch::GDMHistogramSignature<pcl::PointXYZ, pcl::Normal, pcl::isomatch::GDMHistogram<16>>;
-template class pcl::isomatch::GDMHistogramSignature<pcl::PointXYZ, pcl::Normal, pcl::isomatch::GDMHistogram<48>>;
+#define PCL_INSTANTIATE_GDMHistogramSignatureWithOwnNormals(T, OutT)                                                   \
+  template class pcl::isomatch::GDMHistogramSignature<T, T, OutT>;
+#define PCL_INSTANTIATE_GDMHistogramSignature(T, NT, OutT)                                                             \
+  template class pcl::isomatch::GDMHistogramSignature<T, NT, OutT>;
+PCL_INSTANTIATE_PRODUCT (GDMHistogramSignatureWithOwnNormals,
+                         (PCL_ISOMATCH_ORIENTED_POINT_TYPES)(PCL_ISOMATCH_GDM_ROW_TYPES))
+PCL_INSTANTIATE_PRODUCT (GDMHistogramSignature, ((pcl::PointXYZ)) ((pcl::Normal)) (PCL_ISOMATCH_GDM_ROW_TYPES))

@@ -2,8 +2,8 @@
 #include <pcl_isomatch/impl/histogram_correspondence_estimation.hpp>
 #include <pcl_isomatch/point_types.h>
 
-template class pcl::isomatch::HistogramCorrespondenceEstimation<pcl::isomatch::GDMHistogram<8>>;
-template class pcl::isomatch::HistogramCorrespondenceEstimation<pcl::isomatch::GDMHistogram<16>>;
-template class pcl::isomatch::HistogramCorrespondenceEstimation<pcl::isomatch::GDMHistogram<32>>;
-template class pcl::isomatch::HistogramCorrespondenceEstimation<pcl::isomatch::GDMHistogram<48>>;
-template class pcl::isomatch::HistogramCorrespondenceEstimation<pcl::isomatch::GDMHistogram<64>>;
+#include <pcl/impl/instantiate.hpp>
+
+#define PCL_INSTANTIATE_HistogramCorrespondenceEstimation(T)                                                           \
+  template class pcl::isomatch::HistogramCorrespondenceEstimation<T>;
+PCL_INSTANTIATE (HistogramCorrespondenceEstimation, PCL_ISOMATCH_GDM_ROW_TYPES)

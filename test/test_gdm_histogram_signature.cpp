@@ -6,6 +6,7 @@
 #include <pcl_isomatch/signature_matching.h>
 #include <pcl_isomatch/signature_pipeline.h>
 
+#include <pcl/common/io.h>
 #include <pcl/common/transforms.h>
 
 #include <gtest/gtest.h>
@@ -373,6 +374,38 @@ TEST (GDMHistogramSignature, SeparateNormalsGiveTheSameSignature)
   pcl::PointCloud<GDMHistogram<16>> output;
   feature.compute (output);
   EXPECT_TRUE (toSignatureMatrix (output) == signatureOf (ellipsoid (), smallSignature ()).signature);
+}
+
+// The Feature of a precompiled oriented point type other than PointNormal, on the ellipsoid's
+// points and normals: the same rows as PointNormal's.
+template <typename PointT>
+RowMajorMatrixXf
+signatureOfPointType ()
+{
+  const auto cloud = std::make_shared<pcl::PointCloud<PointT>> ();
+  pcl::copyPointCloud (*ellipsoid (), *cloud);
+  GDMHistogramSignature<PointT, PointT> feature;
+  feature.setInputCloud (cloud);
+  feature.setInputNormals (cloud);
+  feature.setNumberOfReferencePoints (smallSignature ().reference_points);
+  pcl::PointCloud<GDMHistogram<kDefaultSignatureColumns>> output;
+  feature.compute (output);
+  return toSignatureMatrix (output);
+}
+
+TEST (GDMHistogramSignature, PrecompiledOrientedPointTypesGiveTheSameSignature)
+{
+  SignatureParameters parameters;
+  parameters.reference_points = smallSignature ().reference_points;
+  const RowMajorMatrixXf expected = signatureOf (ellipsoid (), parameters).signature;
+  ASSERT_EQ (expected.rows (), parameters.reference_points);
+  for (const RowMajorMatrixXf &rows :
+       {signatureOfPointType<pcl::PointXYZRGBNormal> (), signatureOfPointType<pcl::PointXYZINormal> ()})
+  {
+    ASSERT_EQ (rows.rows (), expected.rows ());
+    ASSERT_EQ (rows.cols (), expected.cols ());
+    EXPECT_TRUE (rows == expected);
+  }
 }
 
 TEST (GDMHistogramSignature, SameBitsForAnyThreadCount)

@@ -78,6 +78,21 @@ struct WaveKernelSignature
 } // namespace isomatch
 } // namespace pcl
 
+/** \brief The point types that carry their own normals for which the library precompiles its
+  * classes (PCL_INSTANTIATE in src/): ESIGEstimation<T, T>, GDMHistogramSignature<T, T, Row>.
+  * pcl::PointXYZ with separate pcl::Normal is precompiled too. PCL's whole XYZ × normal product
+  * would multiply the library's build time; for another type define PCL_NO_PRECOMPILE before
+  * including the headers, as with PCL's own features. */
+#define PCL_ISOMATCH_ORIENTED_POINT_TYPES (pcl::PointNormal) (pcl::PointXYZRGBNormal) (pcl::PointXYZINormal)
+
+/** \brief The signature row types the library precompiles: the paper's 16 bins, the default
+  * rows (kDefaultSignatureColumns), and other bin counts. */
+#define PCL_ISOMATCH_GDM_ROW_TYPES                                                                                     \
+  (pcl::isomatch::GDMHistogram<8>)(pcl::isomatch::GDMHistogram<16>)(pcl::isomatch::GDMHistogram<                       \
+                                                                    32>)(pcl::isomatch::                               \
+                                                                             GDMHistogram<                             \
+                                                                                 48>)(pcl::isomatch::GDMHistogram<64>)
+
 POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<8>, (float[8], histogram, gdm_histogram))
 POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<16>, (float[16], histogram, gdm_histogram))
 POINT_CLOUD_REGISTER_POINT_STRUCT (pcl::isomatch::GDMHistogram<32>, (float[32], histogram, gdm_histogram))

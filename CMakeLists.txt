@@ -102,6 +102,7 @@ add_library(pcl_isomatch_retrieval_library
   src/retrieval/retrieval_method_support.cpp
   src/retrieval/retrieval_methods.cpp
   src/retrieval/retrieval_report.cpp
+  src/retrieval/shape_descriptor.cpp
   src/retrieval/spectral_retrieval_methods.cpp
   src/retrieval/synthetic_meshing.cpp
   src/retrieval/synthetic_shapes.cpp

@@ -22,7 +22,7 @@ describeCollection (const std::vector<CollectionEntry> &entries, const std::vect
 {
   namespace fs = std::filesystem;
   result = CollectionDescriptors ();
-  result.descriptors.assign (methods.size (), std::vector<RowMajorMatrixXf> (entries.size ()));
+  result.descriptors.assign (methods.size (), std::vector<ShapeDescriptor> (entries.size ()));
   result.describe_seconds.assign (methods.size (), 0.0);
   for (const auto &method : methods)
   {
@@ -71,10 +71,12 @@ describeCollection (const std::vector<CollectionEntry> &entries, const std::vect
         complete = false;
         break;
       }
-      RowMajorMatrixXf &descriptor = result.descriptors[m][static_cast<std::size_t> (s)];
+      ShapeDescriptor &descriptor = result.descriptors[m][static_cast<std::size_t> (s)];
       const std::string path = descriptorCachePath (cache_folder, *methods[m], per_shape.surface, entry);
       std::string cache_error;
-      if (fs::exists (path) && loadDescriptor (path, descriptor, cache_error))
+      RowMajorMatrixXf stored;
+      if (fs::exists (path) && loadDescriptor (path, stored, cache_error) &&
+          descriptorFromStored (stored, methods[m]->getGlobalValueCount (), descriptor, cache_error))
       {
         ++cached;
         continue;
@@ -95,7 +97,7 @@ describeCollection (const std::vector<CollectionEntry> &entries, const std::vect
         shape_error = methods[m]->getName () + " cannot describe '" + entry.path + "': " + shape_error;
         break;
       }
-      if (!saveSignature (path, descriptor, shape_error))
+      if (!saveSignature (path, storedDescriptor (descriptor), shape_error))
         break;
       seconds[m] = timer.toc () / 1000.0;
       ++computed;

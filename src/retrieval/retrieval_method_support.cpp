@@ -61,13 +61,23 @@ describeAreaSource ()
   return "area=mesh,else_estimate_k=" + std::to_string (kDefaultAreaNeighbour);
 }
 
+std::vector<RowMajorMatrixXf>
+descriptorRows (const std::vector<ShapeDescriptor> &descriptors)
+{
+  std::vector<RowMajorMatrixXf> rows;
+  rows.reserve (descriptors.size ());
+  for (const ShapeDescriptor &descriptor : descriptors)
+    rows.push_back (descriptor.rows);
+  return rows;
+}
+
 bool
-DescriptorDistanceMethod::dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads,
+DescriptorDistanceMethod::dissimilarityMatrix (const std::vector<ShapeDescriptor> &descriptors, int threads,
                                                Eigen::MatrixXd &dissimilarity, std::string &error) const
 {
   const auto count = static_cast<Eigen::Index> (descriptors.size ());
   for (const auto &d : descriptors)
-    if (d.size () != descriptors.front ().size ())
+    if (d.rows.size () != descriptors.front ().rows.size ())
     {
       error = getName () + " descriptors differ in size; delete the cache folder and run again";
       return false;
@@ -77,7 +87,7 @@ DescriptorDistanceMethod::dissimilarityMatrix (const std::vector<RowMajorMatrixX
   for (Eigen::Index i = 0; i < count; ++i)
     for (Eigen::Index j = i + 1; j < count; ++j)
       dissimilarity (i, j) =
-          distance_ (descriptors[static_cast<std::size_t> (i)], descriptors[static_cast<std::size_t> (j)]);
+          distance_ (descriptors[static_cast<std::size_t> (i)].rows, descriptors[static_cast<std::size_t> (j)].rows);
   dissimilarity.triangularView<Eigen::StrictlyLower> () = dissimilarity.transpose ();
   return true;
 }

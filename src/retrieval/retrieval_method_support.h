@@ -33,7 +33,11 @@ describeArea (const ShapeSurface &surface, double &area, std::string &error);
 std::string
 describeAreaSource ();
 
-/** \brief One descriptor per shape, compared pair by pair by a symmetric distance. */
+/** \brief The rows of each descriptor, for the functions that compare signatures. */
+std::vector<RowMajorMatrixXf>
+descriptorRows (const std::vector<ShapeDescriptor> &descriptors);
+
+/** \brief One descriptor per shape, its rows compared pair by pair by a symmetric distance. */
 class DescriptorDistanceMethod : public RetrievalMethod
 {
 public:
@@ -41,7 +45,7 @@ public:
   DescriptorDistanceMethod (Distance distance) : distance_ (std::move (distance)) {}
 
   bool
-  dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads, Eigen::MatrixXd &dissimilarity,
+  dissimilarityMatrix (const std::vector<ShapeDescriptor> &descriptors, int threads, Eigen::MatrixXd &dissimilarity,
                        std::string &error) const override;
 
 private:

@@ -24,6 +24,7 @@ namespace
 using detail::describeArea;
 using detail::describeAreaSource;
 using detail::DescriptorDistanceMethod;
+using detail::descriptorRows;
 using detail::gdmOnly;
 using detail::sharedSignature;
 
@@ -43,7 +44,7 @@ constexpr int kGromovHausdorffPoints = 128;
 constexpr double kAreaWeightPerRow = 2.0;
 
 // Ruggeri & Saupe: one histogram per GDM row, compared by χ² and exact matching. With an area
-// weight the descriptor carries the surface area in an extra last row ({A, 0, …}), and
+// weight the descriptor also holds the surface area as its global value, and
 // weight × N × |ln (√A₁ / √A₂)| is added to each dissimilarity: shapes of other sizes differ.
 class MatchingMethod : public RetrievalMethod
 {
@@ -74,7 +75,7 @@ public:
   }
 
   bool
-  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, ShapeDescriptor &descriptor, std::string &error) const override
   {
     SignatureResult result;
     if (!sharedSignature (surface, parameters_, result, error))
@@ -82,42 +83,42 @@ public:
     double area = 0.0;
     if (area_weight_ > 0.0 && !describeArea (surface, area, error))
       return false;
-    const Eigen::Index rows = result.signature.rows ();
-    descriptor = std::move (result.signature);
+    descriptor.rows = std::move (result.signature);
+    descriptor.global.resize (getGlobalValueCount ());
     if (area_weight_ > 0.0)
-    {
-      descriptor.conservativeResize (rows + 1, Eigen::NoChange);
-      descriptor.row (rows).setZero ();
-      descriptor (rows, 0) = static_cast<float> (area);
-    }
+      descriptor.global (0) = static_cast<float> (area);
     return true;
   }
 
+  int
+  getGlobalValueCount () const override
+  {
+    return area_weight_ > 0.0 ? 1 : 0;
+  }
+
   bool
-  dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads, Eigen::MatrixXd &dissimilarity,
+  dissimilarityMatrix (const std::vector<ShapeDescriptor> &descriptors, int threads, Eigen::MatrixXd &dissimilarity,
                        std::string &error) const override
   {
+    if (!computeDissimilarityMatrix (descriptorRows (descriptors), threads, dissimilarity, error))
+      return false;
     if (area_weight_ <= 0.0)
-      return computeDissimilarityMatrix (descriptors, threads, dissimilarity, error);
-    std::vector<RowMajorMatrixXf> signatures;
-    std::vector<double> areas;
-    for (const auto &d : descriptors)
-    {
-      if (d.rows () < 2 || !(d (d.rows () - 1, 0) > 0.f))
+      return true;
+    for (const ShapeDescriptor &d : descriptors)
+      if (d.global.size () != 1 || !(d.global (0) > 0.f))
       {
-        error = name_ + " descriptors lack their area row; delete the cache folder and run again";
+        error = name_ + " descriptors lack their surface area; delete the cache folder and run again";
         return false;
       }
-      signatures.push_back (d.topRows (d.rows () - 1));
-      areas.push_back (d (d.rows () - 1, 0));
-    }
-    if (!computeDissimilarityMatrix (signatures, threads, dissimilarity, error))
-      return false;
     for (Eigen::Index i = 0; i < dissimilarity.rows (); ++i)
       for (Eigen::Index j = 0; j < dissimilarity.cols (); ++j)
         if (i != j)
+        {
+          const ShapeDescriptor &a = descriptors[static_cast<std::size_t> (i)];
+          const ShapeDescriptor &b = descriptors[static_cast<std::size_t> (j)];
           dissimilarity (i, j) +=
-              area_weight_ * static_cast<double> (signatures[i].rows ()) * logSizeDifference (areas[i], areas[j]);
+              area_weight_ * static_cast<double> (a.rows.rows ()) * logSizeDifference (a.global (0), b.global (0));
+        }
     return true;
   }
 
@@ -148,14 +149,14 @@ public:
            " seed=" + std::to_string (seed_);
   }
   bool
-  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, ShapeDescriptor &descriptor, std::string &error) const override
   {
     if (surface.points->empty ())
     {
       error = "the surface is empty";
       return false;
     }
-    descriptor = computeD2Histogram (*surface.points, kD2Points, kGlobalHistogramBins, seed_);
+    descriptor.rows = computeD2Histogram (*surface.points, kD2Points, kGlobalHistogramBins, seed_);
     return true;
   }
 
@@ -190,12 +191,12 @@ public:
            " distribution_bins=" + std::to_string (kGlobalHistogramBins);
   }
   bool
-  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, ShapeDescriptor &descriptor, std::string &error) const override
   {
     SignatureResult result;
     if (!sharedSignature (surface, parameters_, result, error))
       return false;
-    descriptor = from_gdm_ (result.gdm, kGlobalHistogramBins);
+    descriptor.rows = from_gdm_ (result.gdm, kGlobalHistogramBins);
     return true;
   }
 
@@ -226,7 +227,7 @@ public:
     return "esf pcl-1.13 default";
   }
   bool
-  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, ShapeDescriptor &descriptor, std::string &error) const override
   {
     pcl::PointCloud<pcl::PointXYZ>::Ptr points (new pcl::PointCloud<pcl::PointXYZ>);
     pcl::copyPointCloud (*surface.points, *points);
@@ -241,7 +242,7 @@ public:
       error = "PCL's ESF returned no descriptor";
       return false;
     }
-    descriptor = RowMajorMatrixXf::Map (signature[0].histogram, 1, pcl::ESFSignature640::descriptorSize ());
+    descriptor.rows = RowMajorMatrixXf::Map (signature[0].histogram, 1, pcl::ESFSignature640::descriptorSize ());
     return true;
   }
 };
@@ -274,7 +275,7 @@ public:
     return "memoli05 " + describeSignatureParameters (parameters_) + " normalisation=diameter";
   }
   bool
-  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, ShapeDescriptor &descriptor, std::string &error) const override
   {
     SignatureResult result;
     if (!sharedSignature (surface, parameters_, result, error))
@@ -285,7 +286,7 @@ public:
       error = "all reference points are at geodesic distance 0; sample the surface more densely";
       return false;
     }
-    descriptor = result.gdm / diameter;
+    descriptor.rows = result.gdm / diameter;
     return true;
   }
 
@@ -316,9 +317,9 @@ public:
            " splat_neighbours=" + std::to_string (parameters_.splat_neighbours) + " pose=pca-centroid-box";
   }
   bool
-  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, ShapeDescriptor &descriptor, std::string &error) const override
   {
-    return computeDepthImageDescriptor (*surface.points, parameters_, descriptor, error);
+    return computeDepthImageDescriptor (*surface.points, parameters_, descriptor.rows, error);
   }
 
 private:
@@ -351,12 +352,12 @@ public:
     return "area " + describeAreaSource ();
   }
   bool
-  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, ShapeDescriptor &descriptor, std::string &error) const override
   {
     double area = 0.0;
     if (!describeArea (surface, area, error))
       return false;
-    descriptor = RowMajorMatrixXf::Constant (1, 1, static_cast<float> (area));
+    descriptor.rows = RowMajorMatrixXf::Constant (1, 1, static_cast<float> (area));
     return true;
   }
 };

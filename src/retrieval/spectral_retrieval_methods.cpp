@@ -69,12 +69,12 @@ public:
            (scale_invariant_ ? " times_area" : " raw");
   }
   bool
-  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, ShapeDescriptor &descriptor, std::string &error) const override
   {
     LaplacianEigenpairs eigenpairs;
     if (!sharedEigenpairs (surface, parameters_, eigenpairs, error))
       return false;
-    descriptor = shapeDNA (eigenpairs, count_, scale_invariant_).transpose ().cast<float> ();
+    descriptor.rows = shapeDNA (eigenpairs, count_, scale_invariant_).transpose ().cast<float> ();
     return true;
   }
 
@@ -112,7 +112,7 @@ public:
   }
 
   bool
-  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const override
+  describe (const ShapeSurface &surface, ShapeDescriptor &descriptor, std::string &error) const override
   {
     SignatureResult reference;
     LaplacianEigenpairs eigenpairs;
@@ -126,17 +126,17 @@ public:
     SpectralSignature signature;
     assembleSpectralSignature (*surface.points, surface.mesh, eigenpairs, reference.reference_indices, area,
                                parameters_, signature);
-    descriptor = packSpectralSignature (signature);
+    descriptor.rows = packSpectralSignature (signature);
     return true;
   }
 
   bool
-  dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads, Eigen::MatrixXd &dissimilarity,
+  dissimilarityMatrix (const std::vector<ShapeDescriptor> &descriptors, int threads, Eigen::MatrixXd &dissimilarity,
                        std::string &error) const override
   {
     std::vector<SpectralSignature> signatures (descriptors.size ());
     for (std::size_t d = 0; d < descriptors.size (); ++d)
-      if (!unpackSpectralSignature (descriptors[d], signatures[d], error))
+      if (!unpackSpectralSignature (descriptors[d].rows, signatures[d], error))
       {
         error =
             name_ + " descriptor " + std::to_string (d) + " is " + error + "; delete the cache folder and run again";

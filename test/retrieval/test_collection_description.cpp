@@ -43,6 +43,12 @@ sameBits (const pcl::isomatch::RowMajorMatrixXf &a, const pcl::isomatch::RowMajo
          std::memcmp (a.data (), b.data (), sizeof (float) * static_cast<std::size_t> (a.size ())) == 0;
 }
 
+bool
+sameBits (const pcl::isomatch::ShapeDescriptor &a, const pcl::isomatch::ShapeDescriptor &b)
+{
+  return sameBits (a.rows, b.rows) && sameBits (a.global, b.global);
+}
+
 pcl::isomatch::RetrievalMethod::Ptr
 method (const std::string &name, const pcl::isomatch::SignatureOptions &options)
 {
@@ -68,7 +74,7 @@ TEST (DescribeCollection, MethodsBuiltOnOneSignatureComputeItOnce)
     ASSERT_TRUE (first && second);
     pcl::isomatch::ShapeSurface shared = alone;
     shared.computed = std::make_shared<pcl::isomatch::ComputedSignatures> ();
-    pcl::isomatch::RowMajorMatrixXf first_descriptor, from_record, own, from_altered_record;
+    pcl::isomatch::ShapeDescriptor first_descriptor, from_record, own, from_altered_record;
     std::string error;
     ASSERT_TRUE (first->describe (shared, first_descriptor, error)) << first_name << ": " << error;
     ASSERT_TRUE (second->describe (shared, from_record, error)) << second_name << ": " << error;
@@ -77,7 +83,9 @@ TEST (DescribeCollection, MethodsBuiltOnOneSignatureComputeItOnce)
     EXPECT_TRUE (sameBits (from_record, own)) << second_name;
     if (second_name == std::string ("fps_area"))
     {
-      EXPECT_TRUE (sameBits (own.topRows (own.rows () - 1), first_descriptor)); // the signature, then the area
+      EXPECT_TRUE (sameBits (own.rows, first_descriptor.rows)); // the signature, with the area beside it
+      ASSERT_EQ (own.global.size (), 1);
+      EXPECT_FLOAT_EQ (own.global (0), 4 * M_PI);
     }
 
     for (auto &recorded : *shared.computed)
@@ -132,19 +140,29 @@ TEST (DescribeCollection, MeshAreasReachTheSizeMethods)
   std::string error;
   pcl::isomatch::SignatureOptions options;
   options.surface.samples = 500;
+  options.signature.reference_points = 16;
   const auto area = pcl::isomatch::makeRetrievalMethod ("area", options, error);
-  ASSERT_TRUE (area) << error;
+  const auto fps_area = pcl::isomatch::makeRetrievalMethod ("fps_area", options, error);
+  ASSERT_TRUE (area && fps_area) << error;
 
-  for (const std::size_t expected_computed : {2u, 0u})
+  // The second run reads every descriptor from the cache, fps_area's area apart from its rows.
+  for (const std::size_t expected_computed : {4u, 0u})
   {
     pcl::isomatch::CollectionDescriptors result;
-    ASSERT_TRUE (pcl::isomatch::describeCollection (entries, {area}, options, (folder / "cache").string (), 1, {}, {},
-                                                    result, error))
+    ASSERT_TRUE (pcl::isomatch::describeCollection (entries, {area, fps_area}, options, (folder / "cache").string (), 1,
+                                                    {}, {}, result, error))
         << error;
     EXPECT_EQ (result.computed, expected_computed);
-    ASSERT_EQ (result.descriptors.size (), 1u);
+    ASSERT_EQ (result.descriptors.size (), 2u);
     ASSERT_EQ (result.descriptors[0].size (), 2u);
-    EXPECT_EQ (result.descriptors[0][0](0, 0), 1.f);
-    EXPECT_EQ (result.descriptors[0][1](0, 0), 9.f);
+    EXPECT_EQ (result.descriptors[0][0].rows (0, 0), 1.f);
+    EXPECT_EQ (result.descriptors[0][1].rows (0, 0), 9.f);
+    for (std::size_t s = 0; s < 2; ++s)
+    {
+      const pcl::isomatch::ShapeDescriptor &described = result.descriptors[1][s];
+      EXPECT_EQ (described.rows.rows (), 16);
+      ASSERT_EQ (described.global.size (), 1);
+      EXPECT_EQ (described.global (0), result.descriptors[0][s].rows (0, 0));
+    }
   }
 }

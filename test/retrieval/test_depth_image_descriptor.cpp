@@ -249,10 +249,10 @@ TEST (DepthImageDescriptor, DepthMethodIsRegisteredAndSavesPictures)
   const auto method = pcl::isomatch::makeRetrievalMethod ("depth", {}, error);
   ASSERT_NE (method, nullptr) << error;
   EXPECT_EQ (method->getTitle (), "Depth-images");
-  pcl::isomatch::RowMajorMatrixXf descriptor;
+  pcl::isomatch::ShapeDescriptor descriptor;
   const pcl::isomatch::ShapeSurface sphere{sampled_surfaces::sampleSphere (5000, 2), 0.0, nullptr, nullptr, nullptr};
   ASSERT_TRUE (method->describe (sphere, descriptor, error)) << error;
-  EXPECT_EQ (descriptor.rows (), 6);
+  EXPECT_EQ (descriptor.rows.rows (), 6);
 
   pcl::isomatch::DepthImages images;
   describe (*sampleBoxWithBall (0.5f, 13), &images);

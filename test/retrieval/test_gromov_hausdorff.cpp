@@ -237,9 +237,9 @@ TEST (GromovHausdorff, Memoli05MethodMatrixIsSymmetricAndIndependentOfThreads)
   ASSERT_NE (method, nullptr) << error;
   EXPECT_EQ (method->getTitle (), "Memoli05");
   std::mt19937 generator (29);
-  std::vector<pcl::isomatch::RowMajorMatrixXf> descriptors;
+  std::vector<pcl::isomatch::ShapeDescriptor> descriptors;
   for (int s = 0; s < 9; ++s)
-    descriptors.push_back (randomSpace (40, 3, generator));
+    descriptors.push_back ({randomSpace (40, 3, generator), {}});
   descriptors.push_back (descriptors.front ());
   Eigen::MatrixXd one, two;
   ASSERT_TRUE (method->dissimilarityMatrix (descriptors, 1, one, error)) << error;
@@ -256,9 +256,10 @@ TEST (GromovHausdorff, Memoli05DescribesAShapeByItsDiameterNormalisedGDM)
   std::string error;
   const auto method = pcl::isomatch::makeRetrievalMethod ("memoli05", {}, error);
   ASSERT_NE (method, nullptr) << error;
-  pcl::isomatch::RowMajorMatrixXf descriptor;
+  pcl::isomatch::ShapeDescriptor described;
   const pcl::isomatch::ShapeSurface sphere{sampled_surfaces::sampleSphere (4000, 3), 0.0, nullptr, nullptr, nullptr};
-  ASSERT_TRUE (method->describe (sphere, descriptor, error)) << error;
+  ASSERT_TRUE (method->describe (sphere, described, error)) << error;
+  const pcl::isomatch::RowMajorMatrixXf &descriptor = described.rows;
   ASSERT_EQ (descriptor.rows (), descriptor.cols ());
   EXPECT_GE (descriptor.rows (), 2);
   EXPECT_FLOAT_EQ (descriptor.maxCoeff (), 1.f);

@@ -138,14 +138,17 @@ TEST (RetrievalMethods, AreaMethodsAddTheLogSizeRatio)
 
   const pcl::isomatch::ShapeSurface once{sphere, 0.0, nullptr, nullptr, nullptr},
       doubled{twice, 0.0, nullptr, nullptr, nullptr};
-  std::vector<pcl::isomatch::RowMajorMatrixXf> plain (2), with_area (2), areas (2);
+  std::vector<pcl::isomatch::ShapeDescriptor> plain (2), with_area (2), areas (2);
   ASSERT_TRUE (fps->describe (once, plain[0], error) && fps->describe (doubled, plain[1], error)) << error;
   ASSERT_TRUE (fps_area->describe (once, with_area[0], error) && fps_area->describe (doubled, with_area[1], error))
       << error;
   ASSERT_TRUE (area->describe (once, areas[0], error) && area->describe (doubled, areas[1], error)) << error;
-  ASSERT_EQ (with_area[0].rows (), 17);
-  EXPECT_TRUE (with_area[0].topRows (16) == plain[0]);
-  EXPECT_FLOAT_EQ (with_area[1](16, 0), 4.f * with_area[0](16, 0));
+  ASSERT_EQ (with_area[0].rows.rows (), 16);
+  EXPECT_TRUE (with_area[0].rows == plain[0].rows);
+  ASSERT_EQ (with_area[0].global.size (), 1);
+  ASSERT_EQ (with_area[1].global.size (), 1);
+  EXPECT_EQ (plain[0].global.size (), 0);
+  EXPECT_FLOAT_EQ (with_area[1].global (0), 4.f * with_area[0].global (0));
 
   Eigen::MatrixXd d_plain, d_area, d_size;
   ASSERT_TRUE (fps->dissimilarityMatrix (plain, 1, d_plain, error)) << error;
@@ -155,10 +158,9 @@ TEST (RetrievalMethods, AreaMethodsAddTheLogSizeRatio)
   EXPECT_NEAR (d_area (0, 1) - d_plain (0, 1), 2 * 16 * std::log (2.0), 1e-4);
   EXPECT_EQ (d_area (0, 1), d_area (1, 0));
   EXPECT_EQ (d_area (0, 0), 0.0);
-  // Descriptors without their area row (an old cache) are refused with one line.
-  const std::vector<pcl::isomatch::RowMajorMatrixXf> without_area (2, pcl::isomatch::RowMajorMatrixXf::Zero (16, 48));
-  EXPECT_FALSE (fps_area->dissimilarityMatrix (without_area, 1, d_area, error));
-  EXPECT_NE (error.find ("area row"), std::string::npos) << error;
+  // Descriptors without their area are refused with one line.
+  EXPECT_FALSE (fps_area->dissimilarityMatrix (plain, 1, d_area, error));
+  EXPECT_NE (error.find ("surface area"), std::string::npos) << error;
 }
 
 // Points sampled from a mesh come with the mesh's own area, which replaces the estimate: a unit
@@ -172,13 +174,14 @@ TEST (RetrievalMethods, AreaMethodsTakeAMeshsOwnArea)
   const auto fps_area = pcl::isomatch::makeRetrievalMethod ("fps_area", options, error);
   const auto area = pcl::isomatch::makeRetrievalMethod ("area", options, error);
   ASSERT_TRUE (fps_area && area) << error;
-  pcl::isomatch::RowMajorMatrixXf estimated, from_mesh, with_area;
+  pcl::isomatch::ShapeDescriptor estimated, from_mesh, with_area;
   const pcl::isomatch::ShapeSurface cloud{sphere, 0.0, nullptr, nullptr, nullptr},
       mesh_of_area_10{sphere, 10.0, nullptr, nullptr, nullptr};
   ASSERT_TRUE (area->describe (cloud, estimated, error)) << error;
   ASSERT_TRUE (area->describe (mesh_of_area_10, from_mesh, error)) << error;
   ASSERT_TRUE (fps_area->describe (mesh_of_area_10, with_area, error)) << error;
-  EXPECT_NEAR (estimated (0, 0), 4.0 * M_PI, 0.1 * 4.0 * M_PI);
-  EXPECT_EQ (from_mesh (0, 0), 10.f);
-  EXPECT_EQ (with_area (with_area.rows () - 1, 0), 10.f);
+  EXPECT_NEAR (estimated.rows (0, 0), 4.0 * M_PI, 0.1 * 4.0 * M_PI);
+  EXPECT_EQ (from_mesh.rows (0, 0), 10.f);
+  ASSERT_EQ (with_area.global.size (), 1);
+  EXPECT_EQ (with_area.global (0), 10.f);
 }

@@ -40,7 +40,7 @@ dissimilarities (const std::string &name, const std::vector<pcl::PolygonMesh> &m
   std::string error;
   const RetrievalMethod::Ptr method = makeRetrievalMethod (name, SignatureOptions (), error);
   EXPECT_TRUE (method) << error;
-  std::vector<RowMajorMatrixXf> descriptors (meshes.size ());
+  std::vector<ShapeDescriptor> descriptors (meshes.size ());
   for (std::size_t i = 0; i < meshes.size (); ++i)
     EXPECT_TRUE (method->describe (surfaceOf (meshes[i], as_cloud, samples), descriptors[i], error)) << error;
   Eigen::MatrixXd matrix;
@@ -94,7 +94,7 @@ TEST (SpectralRetrievalMethods, DescriptorsOfAnotherLayoutAreRefusedWithOneLine)
   const auto spectral = makeRetrievalMethod ("spectral", SignatureOptions (), error);
   ASSERT_TRUE (spectral);
   Eigen::MatrixXd matrix;
-  const std::vector<RowMajorMatrixXf> foreign (2, RowMajorMatrixXf::Ones (1, 50));
+  const std::vector<ShapeDescriptor> foreign (2, {RowMajorMatrixXf::Ones (1, 50), {}});
   EXPECT_FALSE (spectral->dissimilarityMatrix (foreign, 1, matrix, error));
   EXPECT_NE (error.find ("delete the cache folder"), std::string::npos) << error;
 }
@@ -108,9 +108,10 @@ TEST (SpectralSignature, EqualsTheRetrievalMethodsDescriptorForTheSameSettings)
   std::string error;
   const auto method = makeRetrievalMethod ("spectral", options, error);
   ASSERT_TRUE (method) << error;
-  RowMajorMatrixXf descriptor;
-  ASSERT_TRUE (method->describe ({sampled.points, sampled.area, nullptr, sampled.mesh, nullptr}, descriptor, error))
+  ShapeDescriptor described;
+  ASSERT_TRUE (method->describe ({sampled.points, sampled.area, nullptr, sampled.mesh, nullptr}, described, error))
       << error;
+  const RowMajorMatrixXf &descriptor = described.rows;
   const RowMajorMatrixXf library = packSpectralSignature (signatureOf (sampled, options.spectral));
   ASSERT_EQ (descriptor.rows (), library.rows ());
   ASSERT_EQ (descriptor.cols (), library.cols ());
@@ -121,11 +122,11 @@ TEST (SpectralSignature, MatchingEqualsTheDissimilarityMatrixAndTheRetrievalMeth
 {
   const std::vector<SampledMesh> sheets = threeSheets ();
   std::vector<SpectralSignature> signatures;
-  std::vector<RowMajorMatrixXf> descriptors;
+  std::vector<ShapeDescriptor> descriptors;
   for (const auto &sheet : sheets)
   {
     signatures.push_back (signatureOf (sheet));
-    descriptors.push_back (packSpectralSignature (signatures.back ()));
+    descriptors.push_back ({packSpectralSignature (signatures.back ()), {}});
   }
   std::string error;
   for (const std::string name : {"spectral", "spectral_size"})

@@ -15,7 +15,7 @@ namespace isomatch
 /** \brief The descriptors of a collection under several methods. */
 struct CollectionDescriptors
 {
-  std::vector<std::vector<RowMajorMatrixXf>> descriptors; ///< [method][shape]
+  std::vector<std::vector<ShapeDescriptor>> descriptors; ///< [method][shape]
   /** Per method, summed over the shapes it computed; a method that took a signature an earlier
     * one computed for the shape (ShapeSurface::computed) counts only its own part. */
   std::vector<double> describe_seconds;

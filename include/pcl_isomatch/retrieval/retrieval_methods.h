@@ -1,6 +1,7 @@
 #pragma once
 
 #include <pcl_isomatch/laplacian_eigenpairs.h>
+#include <pcl_isomatch/retrieval/shape_descriptor.h>
 #include <pcl_isomatch/signature_matrix.h>
 #include <pcl_isomatch/signature_options.h>
 #include <pcl_isomatch/signature_pipeline.h>
@@ -70,15 +71,22 @@ public:
   virtual std::string
   describeParameters () const = 0;
 
+  /** \brief How many global values (ShapeDescriptor::global) the descriptors hold. */
+  virtual int
+  getGlobalValueCount () const
+  {
+    return 0;
+  }
+
   /** \brief Compute the descriptor of one surface (thread-safe, deterministic). */
   virtual bool
-  describe (const ShapeSurface &surface, RowMajorMatrixXf &descriptor, std::string &error) const = 0;
+  describe (const ShapeSurface &surface, ShapeDescriptor &descriptor, std::string &error) const = 0;
 
   /** \brief The all-against-all dissimilarity of descriptors (symmetric, zero diagonal), on
     * \a threads threads (0 = all cores), the same for any thread count.
     */
   virtual bool
-  dissimilarityMatrix (const std::vector<RowMajorMatrixXf> &descriptors, int threads, Eigen::MatrixXd &dissimilarity,
+  dissimilarityMatrix (const std::vector<ShapeDescriptor> &descriptors, int threads, Eigen::MatrixXd &dissimilarity,
                        std::string &error) const = 0;
 };
 

@@ -93,7 +93,12 @@ main (int argc, char **argv)
 
   pcl::console::TicToc total;
   total.tic ();
-  const auto shapes = pcl::isomatch::makeSyntheticCollection (collection_options);
+  std::vector<pcl::isomatch::SyntheticShape> shapes;
+  if (!pcl::isomatch::makeSyntheticCollection (collection_options, shapes, error))
+  {
+    print_error ("%s\n", error.c_str ());
+    return 1;
+  }
   pcl::console::TicToc signing;
   signing.tic ();
   print_info ("Generated ");
@@ -235,7 +240,12 @@ main (int argc, char **argv)
     return 1;
   }
 
-  const auto scores = pcl::isomatch::evaluateRetrieval (dissimilarity, labels);
+  pcl::isomatch::RetrievalScores scores;
+  if (!pcl::isomatch::evaluateRetrieval (dissimilarity, labels, scores, error))
+  {
+    print_error ("%s\n", error.c_str ());
+    return 1;
+  }
   print_highlight ("Retrieval on %zu shapes (%s written):\n", shapes.size (), matrix_path.c_str ());
   printScore ("NN", scores.nearest_neighbour);
   printScore ("FT", scores.first_tier);

@@ -101,7 +101,13 @@ main (int argc, char **argv)
 
   pcl::console::TicToc timer;
   timer.tic ();
-  const auto shapes = pcl::isomatch::makeSyntheticCollection (options);
+  std::vector<pcl::isomatch::SyntheticShape> shapes;
+  std::string error;
+  if (!pcl::isomatch::makeSyntheticCollection (options, shapes, error))
+  {
+    print_error ("%s\n", error.c_str ());
+    return 1;
+  }
   print_info ("Generated ");
   print_value ("%zu", shapes.size ());
   print_info (" shapes (seed ");
@@ -121,7 +127,6 @@ main (int argc, char **argv)
   }
 
   timer.tic ();
-  std::string error;
   if (!pcl::isomatch::writeSyntheticCollection (shapes, positional.front (), error))
   {
     print_error ("%s\n", error.c_str ());

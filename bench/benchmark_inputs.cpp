@@ -50,8 +50,8 @@ BenchmarkInputs::sampleShape (const std::string &shape, std::size_t points, pcl:
     return loadSurface ((fs::path (options_.data_folder) / (shape + ".ply")).string (), loading, surface, error);
   }
 
-  if (synthetic_.empty ())
-    synthetic_ = makeSyntheticCollection ();
+  if (synthetic_.empty () && !makeSyntheticCollection ({}, synthetic_, error))
+    return false;
   const auto member = std::find_if (synthetic_.begin (), synthetic_.end (),
                                     [&shape] (const SyntheticShape &s) { return s.name == shape; });
   if (member == synthetic_.end ())

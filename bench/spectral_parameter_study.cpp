@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -174,6 +175,21 @@ struct Scores
   RetrievalScores even, odd, all;
 };
 
+// The scores of one matrix; its labels come from a collection of at least two per class, so
+// a refusal is a bug of this study, which then stops before writing anything.
+RetrievalScores
+scored (const Eigen::MatrixXd &matrix, const std::vector<std::string> &labels)
+{
+  RetrievalScores scores;
+  std::string error;
+  if (!evaluateRetrieval (matrix, labels, scores, error))
+  {
+    std::fprintf (stderr, "pcl_isomatch_spectral_study: %s\n", error.c_str ());
+    std::exit (1);
+  }
+  return scores;
+}
+
 Scores
 score (const Eigen::MatrixXd &matrix, const std::vector<Shape> &shapes)
 {
@@ -186,8 +202,8 @@ score (const Eigen::MatrixXd &matrix, const std::vector<Shape> &shapes)
     everyone.push_back (s);
     labels.push_back (shapes[s].label);
   }
-  return {evaluateRetrieval (subMatrix (matrix, even), even_labels),
-          evaluateRetrieval (subMatrix (matrix, odd), odd_labels), evaluateRetrieval (matrix, labels)};
+  return {scored (subMatrix (matrix, even), even_labels), scored (subMatrix (matrix, odd), odd_labels),
+          scored (matrix, labels)};
 }
 
 std::string

@@ -1,7 +1,5 @@
 #include <pcl_isomatch/gdm_histograms.h>
 
-#include <pcl/console/print.h>
-
 #include <Eigen/Eigenvalues>
 
 #include <omp.h>
@@ -9,8 +7,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <functional>
 #include <limits>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace pcl
@@ -27,6 +28,27 @@ binOf (float distance, float scale, int bins)
   const float position = distance * scale;
   return position >= static_cast<float> (bins) ? bins - 1 : static_cast<int> (position);
 }
+/** Sets \a error to "<method>: <message>" and returns false. */
+bool
+refuse (const char *method, const std::string &message, std::string &error)
+{
+  error = std::string (method) + ": " + message;
+  return false;
+}
+
+std::string
+sizeText (Eigen::Index rows, Eigen::Index cols)
+{
+  return std::to_string (rows) + "×" + std::to_string (cols);
+}
+
+std::string
+numberText (float value)
+{
+  char text[32];
+  std::snprintf (text, sizeof (text), "%g", value);
+  return text;
+}
 } // namespace
 
 Eigen::MatrixXf
@@ -39,37 +61,30 @@ normaliseGDM (const Eigen::MatrixXf &gdm)
   return gdm / static_cast<float> (sum);
 }
 
-RowMajorMatrixXf
-computeGDMHistograms (const Eigen::MatrixXf &normalised_gdm, int bins)
+bool
+computeGDMHistograms (const Eigen::MatrixXf &normalised_gdm, int bins, RowMajorMatrixXf &histograms, std::string &error)
 {
   const bool valid = normalised_gdm.size () > 0 && normalised_gdm.allFinite ();
   // All-zero distances (coincident points) put every entry in the first bin.
   const float max_value = valid ? normalised_gdm.maxCoeff () : 0.f;
-  return computeGDMHistograms (normalised_gdm, bins, max_value > 0.f ? max_value : 1.f);
+  return computeGDMHistograms (normalised_gdm, bins, max_value > 0.f ? max_value : 1.f, histograms, error);
 }
 
-RowMajorMatrixXf
-computeGDMHistograms (const Eigen::MatrixXf &gdm, int bins, float range)
+bool
+computeGDMHistograms (const Eigen::MatrixXf &gdm, int bins, float range, RowMajorMatrixXf &histograms,
+                      std::string &error)
 {
+  const char *const method = "computeGDMHistograms";
   const Eigen::Index n = gdm.rows ();
   if (bins < 1 || n < 2 || gdm.cols () != n)
-  {
-    PCL_ERROR ("[pcl::isomatch::computeGDMHistograms] need a square matrix of at least 2×2 and at least 1 bin, got "
-               "%ld×%ld and %d bins.\n",
-               static_cast<long> (n), static_cast<long> (gdm.cols ()), bins);
-    return {};
-  }
+    return refuse (method,
+                   "need a square matrix of at least 2×2 and at least 1 bin, got " + sizeText (n, gdm.cols ()) +
+                       " and " + std::to_string (bins) + " bins",
+                   error);
   if (!gdm.allFinite () || (gdm.array () < 0.f).any ())
-  {
-    PCL_ERROR ("[pcl::isomatch::computeGDMHistograms] the GDM holds negative, NaN or infinite distances.\n");
-    return {};
-  }
+    return refuse (method, "the GDM holds negative, NaN or infinite distances", error);
   if (!(range > 0.f) || !std::isfinite (range))
-  {
-    PCL_ERROR ("[pcl::isomatch::computeGDMHistograms] the range of the bins must be positive and finite, got %g.\n",
-               range);
-    return {};
-  }
+    return refuse (method, "the range of the bins must be positive and finite, got " + numberText (range), error);
   const float scale = static_cast<float> (bins) / range;
   // Integer counts, divided once: every bin is its exact fraction, correctly rounded.
   const float entries = static_cast<float> (n - 1);
@@ -84,7 +99,8 @@ computeGDMHistograms (const Eigen::MatrixXf &gdm, int bins, float range)
     for (int b = 0; b < bins; ++b)
       signature (i, b) = static_cast<float> (counts[b]) / entries;
   }
-  return signature;
+  histograms = std::move (signature);
+  return true;
 }
 
 namespace
@@ -119,11 +135,11 @@ countRow (const float *row, Eigen::Index vertices, const RowBins &first, const R
   return true;
 }
 
-/** The histograms of \a first and \a second side by side, each row of each summing to 1, or an
-  * empty matrix after a PCL_ERROR of \a method's. */
-RowMajorMatrixXf
+/** The histograms of \a first and \a second side by side, each row of each summing to 1; false
+  * with \a error naming \a method and the row that cannot be counted. */
+bool
 countRows (const char *method, const RowMajorMatrixXf &surface_distances, const RowBins &first, const RowBins &second,
-           unsigned int threads)
+           unsigned int threads, RowMajorMatrixXf &histograms, std::string &error)
 {
   const Eigen::Index n = surface_distances.rows ();
   RowMajorMatrixXf signature (n, first.bins + second.bins);
@@ -158,90 +174,80 @@ countRows (const char *method, const RowMajorMatrixXf &surface_distances, const 
   }
   for (Eigen::Index i = 0; i < n; ++i)
     if (row_state[i] != 0)
-    {
-      PCL_ERROR (row_state[i] == 1 ? "[pcl::isomatch::%s] row %ld holds a negative or NaN distance.\n"
-                                   : "[pcl::isomatch::%s] row %ld has no distance to count.\n",
-                 method, static_cast<long> (i));
-      return {};
-    }
-  return signature;
+      return refuse (method,
+                     "row " + std::to_string (i) +
+                         (row_state[i] == 1 ? " holds a negative or NaN distance" : " has no distance to count"),
+                     error);
+  histograms = std::move (signature);
+  return true;
 }
 
-/** Whether \a range can end bins, after a PCL_ERROR of \a method's if not. */
+/** Whether \a range can end bins; false with \a error naming \a method if not. */
 bool
-checkRange (const char *method, float range)
+checkRange (const char *method, float range, std::string &error)
 {
   if (range > 0.f && std::isfinite (range))
     return true;
-  PCL_ERROR ("[pcl::isomatch::%s] the range of the bins must be positive and finite, got %g.\n", method, range);
-  return false;
+  return refuse (method, "the range of the bins must be positive and finite, got " + numberText (range), error);
 }
 
 constexpr RowBins kNoBins = {0, 0.f, -std::numeric_limits<float>::infinity ()};
 } // namespace
 
-RowMajorMatrixXf
+bool
 computeSurfaceDistanceHistograms (const RowMajorMatrixXf &surface_distances, int bins, float range, bool local,
-                                  unsigned int threads)
+                                  unsigned int threads, RowMajorMatrixXf &histograms, std::string &error)
 {
   const char *const method = "computeSurfaceDistanceHistograms";
   const Eigen::Index n = surface_distances.rows ();
   if (bins < 1 || n < 1 || surface_distances.cols () < 1)
-  {
-    PCL_ERROR ("[pcl::isomatch::%s] need at least one row, one column and one bin, got %ld×%ld and %d bins.\n", method,
-               static_cast<long> (n), static_cast<long> (surface_distances.cols ()), bins);
-    return {};
-  }
-  if (!checkRange (method, range))
-    return {};
+    return refuse (method,
+                   "need at least one row, one column and one bin, got " + sizeText (n, surface_distances.cols ()) +
+                       " and " + std::to_string (bins) + " bins",
+                   error);
+  if (!checkRange (method, range, error))
+    return false;
   // Entries below the limit are counted: every finite one, or those below the range when local.
   const float limit = local ? range : std::numeric_limits<float>::infinity ();
-  return countRows (method, surface_distances, {bins, static_cast<float> (bins) / range, limit}, kNoBins, threads);
+  return countRows (method, surface_distances, {bins, static_cast<float> (bins) / range, limit}, kNoBins, threads,
+                    histograms, error);
 }
 
-RowMajorMatrixXf
+bool
 computeSurfaceAndLocalDistanceHistograms (const RowMajorMatrixXf &surface_distances, int bins, float range,
-                                          int local_bins, float local_range, unsigned int threads)
+                                          int local_bins, float local_range, unsigned int threads,
+                                          RowMajorMatrixXf &histograms, std::string &error)
 {
   const char *const method = "computeSurfaceAndLocalDistanceHistograms";
   const Eigen::Index n = surface_distances.rows ();
   if (bins < 1 || local_bins < 1 || n < 1 || surface_distances.cols () < 1)
-  {
-    PCL_ERROR ("[pcl::isomatch::%s] need at least one row, one column and one bin of each kind, got %ld×%ld, %d and %d "
-               "bins.\n",
-               method, static_cast<long> (n), static_cast<long> (surface_distances.cols ()), bins, local_bins);
-    return {};
-  }
-  if (!checkRange (method, range) || !checkRange (method, local_range))
-    return {};
-  return countRows (method, surface_distances,
-                    {bins, static_cast<float> (bins) / range, std::numeric_limits<float>::infinity ()},
-                    {local_bins, static_cast<float> (local_bins) / local_range, local_range}, threads);
+    return refuse (method,
+                   "need at least one row, one column and one bin of each kind, got " +
+                       sizeText (n, surface_distances.cols ()) + ", " + std::to_string (bins) + " and " +
+                       std::to_string (local_bins) + " bins",
+                   error);
+  if (!checkRange (method, range, error) || !checkRange (method, local_range, error))
+    return false;
+  return countRows (
+      method, surface_distances, {bins, static_cast<float> (bins) / range, std::numeric_limits<float>::infinity ()},
+      {local_bins, static_cast<float> (local_bins) / local_range, local_range}, threads, histograms, error);
 }
 
-RowMajorMatrixXf
-computeCentralityDistanceHistograms (const RowMajorMatrixXf &surface_distances, int bins, float range, int classes)
+bool
+computeCentralityDistanceHistograms (const RowMajorMatrixXf &surface_distances, int bins, float range, int classes,
+                                     RowMajorMatrixXf &histograms, std::string &error)
 {
+  const char *const method = "computeCentralityDistanceHistograms";
   const Eigen::Index n = surface_distances.rows (), vertices = surface_distances.cols ();
   if (bins < 1 || classes < 1 || n < 1 || vertices < 1)
-  {
-    PCL_ERROR ("[pcl::isomatch::computeCentralityDistanceHistograms] need at least one row, one column, one bin and "
-               "one class, got %ld×%ld, %d bins and %d classes.\n",
-               static_cast<long> (n), static_cast<long> (vertices), bins, classes);
-    return {};
-  }
-  if (!(range > 0.f) || !std::isfinite (range))
-  {
-    PCL_ERROR ("[pcl::isomatch::computeCentralityDistanceHistograms] the range of the bins must be positive and "
-               "finite, got %g.\n",
-               range);
-    return {};
-  }
+    return refuse (method,
+                   "need at least one row, one column, one bin and one class, got " + sizeText (n, vertices) + ", " +
+                       std::to_string (bins) + " bins and " + std::to_string (classes) + " classes",
+                   error);
+  if (!checkRange (method, range, error))
+    return false;
   if ((surface_distances.array () < 0.f).any () || surface_distances.hasNaN ())
-  {
-    PCL_ERROR ("[pcl::isomatch::computeCentralityDistanceHistograms] the distances hold negative or NaN values.\n");
-    return {};
-  }
+    return refuse (method, "the distances hold negative or NaN values", error);
   // A column is finite for every row or for none: the rows come from one connected component.
   std::vector<double> centrality (static_cast<std::size_t> (vertices), 0.0);
   std::vector<double> finite_centralities;
@@ -257,11 +263,7 @@ computeCentralityDistanceHistograms (const RowMajorMatrixXf &surface_distances, 
     finite_centralities.push_back (centrality[static_cast<std::size_t> (v)]);
   }
   if (finite_centralities.empty ())
-  {
-    PCL_ERROR (
-        "[pcl::isomatch::computeCentralityDistanceHistograms] no point is reached from every reference point.\n");
-    return {};
-  }
+    return refuse (method, "no point is reached from every reference point", error);
   // The C − 1 cuts between the classes: the centralities of ranks m·c / C.
   std::sort (finite_centralities.begin (), finite_centralities.end ());
   std::vector<double> cuts;
@@ -290,29 +292,28 @@ computeCentralityDistanceHistograms (const RowMajorMatrixXf &surface_distances, 
     for (std::size_t b = 0; b < counts.size (); ++b)
       signature (i, static_cast<Eigen::Index> (b)) = static_cast<float> (static_cast<double> (counts[b]) / entries);
   }
-  return signature;
+  histograms = std::move (signature);
+  return true;
 }
 
-Eigen::RowVectorXf
-normalisedGDMSpectrum (const Eigen::MatrixXf &gdm, int values)
+bool
+normalisedGDMSpectrum (const Eigen::MatrixXf &gdm, int values, Eigen::RowVectorXf &spectrum, std::string &error)
 {
   const Eigen::Index n = gdm.rows ();
   if (n < 1 || gdm.cols () != n || values < 1 || values > n || !gdm.allFinite ())
-  {
-    PCL_ERROR ("[pcl::isomatch::normalisedGDMSpectrum] need a finite square matrix and 1 to N values, got %ld×%ld and "
-               "%d values.\n",
-               static_cast<long> (n), static_cast<long> (gdm.cols ()), values);
-    return {};
-  }
+    return refuse ("normalisedGDMSpectrum",
+                   "need a finite square matrix and 1 to N values, got " + sizeText (n, gdm.cols ()) + " and " +
+                       std::to_string (values) + " values",
+                   error);
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver (gdm.cast<double> (), Eigen::EigenvaluesOnly);
   Eigen::VectorXd magnitudes = solver.eigenvalues ().cwiseAbs ();
   std::sort (magnitudes.data (), magnitudes.data () + n, std::greater<double> ());
   const double total = magnitudes.sum ();
-  Eigen::RowVectorXf spectrum = Eigen::RowVectorXf::Zero (values);
+  spectrum = Eigen::RowVectorXf::Zero (values);
   if (total > 0.0)
     for (int k = 0; k < values; ++k)
       spectrum[k] = static_cast<float> (magnitudes[k] / total);
-  return spectrum;
+  return true;
 }
 
 float

@@ -74,6 +74,74 @@ ellipsoid ()
   static const Cloud::Ptr cloud = sampleEllipsoid (4000, 21);
   return cloud;
 }
+// The histogram functions' results, or an empty matrix when they refuse, which they must do
+// with one line of error.
+template <typename Result, typename Compute>
+Result
+resultOf (Compute compute)
+{
+  Result result;
+  std::string error;
+  if (compute (result, error))
+  {
+    EXPECT_TRUE (error.empty ()) << error;
+    return result;
+  }
+  EXPECT_FALSE (error.empty ());
+  EXPECT_EQ (error.find ('\n'), std::string::npos) << error;
+  return {};
+}
+
+RowMajorMatrixXf
+gdmHistograms (const Eigen::MatrixXf &normalised_gdm, int bins)
+{
+  return resultOf<RowMajorMatrixXf> ([&] (RowMajorMatrixXf &rows, std::string &error) {
+    return computeGDMHistograms (normalised_gdm, bins, rows, error);
+  });
+}
+
+RowMajorMatrixXf
+gdmHistograms (const Eigen::MatrixXf &gdm, int bins, float range)
+{
+  return resultOf<RowMajorMatrixXf> ([&] (RowMajorMatrixXf &rows, std::string &error) {
+    return computeGDMHistograms (gdm, bins, range, rows, error);
+  });
+}
+
+RowMajorMatrixXf
+surfaceHistograms (const RowMajorMatrixXf &distances, int bins, float range, bool local = false,
+                   unsigned int threads = 1)
+{
+  return resultOf<RowMajorMatrixXf> ([&] (RowMajorMatrixXf &rows, std::string &error) {
+    return computeSurfaceDistanceHistograms (distances, bins, range, local, threads, rows, error);
+  });
+}
+
+RowMajorMatrixXf
+surfaceAndLocalHistograms (const RowMajorMatrixXf &distances, int bins, float range, int local_bins, float local_range,
+                           unsigned int threads = 1)
+{
+  return resultOf<RowMajorMatrixXf> ([&] (RowMajorMatrixXf &rows, std::string &error) {
+    return computeSurfaceAndLocalDistanceHistograms (distances, bins, range, local_bins, local_range, threads, rows,
+                                                     error);
+  });
+}
+
+RowMajorMatrixXf
+centralityHistograms (const RowMajorMatrixXf &distances, int bins, float range, int classes)
+{
+  return resultOf<RowMajorMatrixXf> ([&] (RowMajorMatrixXf &rows, std::string &error) {
+    return computeCentralityDistanceHistograms (distances, bins, range, classes, rows, error);
+  });
+}
+
+Eigen::RowVectorXf
+gdmSpectrum (const Eigen::MatrixXf &gdm, int values)
+{
+  return resultOf<Eigen::RowVectorXf> ([&] (Eigen::RowVectorXf &spectrum, std::string &error) {
+    return normalisedGDMSpectrum (gdm, values, spectrum, error);
+  });
+}
 } // namespace
 
 TEST (GDMHistograms, NormalisedGDMSumsToOne)
@@ -91,7 +159,7 @@ TEST (GDMHistograms, HandMadeHistograms)
   Eigen::MatrixXf gdm (4, 4);
   gdm << 0.0f, 0.5f, 2.0f, 4.0f, 0.5f, 0.0f, 3.0f, 2.0f, 2.0f, 3.0f, 0.0f, 1.0f, 4.0f, 2.0f, 1.0f, 0.0f;
   // 8 bins of width 0.5 over [0, 4]: 0.5 → bin 1, 1 → 2, 2 → 4, 3 → 6, and the maximum 4 → 7.
-  const RowMajorMatrixXf h = computeGDMHistograms (gdm, 8);
+  const RowMajorMatrixXf h = gdmHistograms (gdm, 8);
   ASSERT_EQ (h.rows (), 4);
   ASSERT_EQ (h.cols (), 8);
   const float third = 1.f / 3.f;
@@ -108,7 +176,7 @@ TEST (GDMHistograms, RangeSetsWhereTheBinsEnd)
   Eigen::MatrixXf gdm (4, 4);
   gdm << 0.0f, 0.5f, 2.0f, 4.0f, 0.5f, 0.0f, 3.0f, 2.0f, 2.0f, 3.0f, 0.0f, 1.0f, 4.0f, 2.0f, 1.0f, 0.0f;
   // 8 bins of width 0.25 over [0, 2]: 0.5 → bin 2, 1 → 4, and 2, 3, 4 (at or beyond 2) → 7.
-  const RowMajorMatrixXf h = computeGDMHistograms (gdm, 8, 2.f);
+  const RowMajorMatrixXf h = gdmHistograms (gdm, 8, 2.f);
   const float third = 1.f / 3.f;
   RowMajorMatrixXf expected = RowMajorMatrixXf::Zero (4, 8);
   expected (0, 2) = expected (1, 2) = third;
@@ -116,9 +184,9 @@ TEST (GDMHistograms, RangeSetsWhereTheBinsEnd)
   expected (2, 4) = expected (3, 4) = third;
   EXPECT_TRUE (h == expected) << h;
   // The range of the paper's reading is the maximum.
-  EXPECT_TRUE (computeGDMHistograms (gdm, 8, 4.f) == computeGDMHistograms (gdm, 8));
-  EXPECT_EQ (computeGDMHistograms (gdm, 8, 0.f).size (), 0);
-  EXPECT_EQ (computeGDMHistograms (gdm, 8, std::numeric_limits<float>::infinity ()).size (), 0);
+  EXPECT_TRUE (gdmHistograms (gdm, 8, 4.f) == gdmHistograms (gdm, 8));
+  EXPECT_EQ (gdmHistograms (gdm, 8, 0.f).size (), 0);
+  EXPECT_EQ (gdmHistograms (gdm, 8, std::numeric_limits<float>::infinity ()).size (), 0);
   // The mean of the 12 off-diagonal entries, (0.5 + 2 + 4 + 3 + 2 + 1) × 2 / 12.
   EXPECT_FLOAT_EQ (meanOffDiagonal (gdm), 25.f / 12.f);
   EXPECT_EQ (meanOffDiagonal (Eigen::MatrixXf::Zero (1, 1)), 0.f);
@@ -132,21 +200,21 @@ TEST (GDMHistograms, SurfaceDistanceHistogramsCountTheFiniteEntries)
   // 3 bins of width 1 over [0, 3]: 0, 0.5 → 0; 1.5, 1 → 1; 2.5 and 9 (beyond) → 2; inf is left out.
   RowMajorMatrixXf expected (2, 3);
   expected << 0.4f, 0.2f, 0.4f, 0.f, 1.f, 0.f;
-  EXPECT_TRUE (computeSurfaceDistanceHistograms (rows, 3, 3.f).isApprox (expected, 1e-6f));
+  EXPECT_TRUE (surfaceHistograms (rows, 3, 3.f).isApprox (expected, 1e-6f));
   // Local: 9 is left out instead, so the first row counts 4 entries.
   expected.row (0) << 0.5f, 0.25f, 0.25f;
-  EXPECT_TRUE (computeSurfaceDistanceHistograms (rows, 3, 3.f, true).isApprox (expected, 1e-6f));
+  EXPECT_TRUE (surfaceHistograms (rows, 3, 3.f, true).isApprox (expected, 1e-6f));
 
-  EXPECT_EQ (computeSurfaceDistanceHistograms (rows, 0, 3.f).size (), 0);
-  EXPECT_EQ (computeSurfaceDistanceHistograms (rows, 3, 0.f).size (), 0);
-  EXPECT_EQ (computeSurfaceDistanceHistograms (rows, 3, 0.5f, true).size (), 0); // row 1: nothing below 0.5
+  EXPECT_EQ (surfaceHistograms (rows, 0, 3.f).size (), 0);
+  EXPECT_EQ (surfaceHistograms (rows, 3, 0.f).size (), 0);
+  EXPECT_EQ (surfaceHistograms (rows, 3, 0.5f, true).size (), 0); // row 1: nothing below 0.5
   RowMajorMatrixXf bad = rows;
   bad (1, 0) = -1.f;
-  EXPECT_EQ (computeSurfaceDistanceHistograms (bad, 3, 3.f).size (), 0);
+  EXPECT_EQ (surfaceHistograms (bad, 3, 3.f).size (), 0);
   bad (1, 0) = std::numeric_limits<float>::quiet_NaN ();
-  EXPECT_EQ (computeSurfaceDistanceHistograms (bad, 3, 3.f).size (), 0);
+  EXPECT_EQ (surfaceHistograms (bad, 3, 3.f).size (), 0);
   bad.row (1).setConstant (inf);
-  EXPECT_EQ (computeSurfaceDistanceHistograms (bad, 3, 3.f).size (), 0);
+  EXPECT_EQ (surfaceHistograms (bad, 3, 3.f).size (), 0);
 }
 
 namespace
@@ -209,7 +277,7 @@ TEST (GDMHistograms, SurfaceDistanceHistogramsEqualAPlainCountOnAnyThreadCount)
         expected (i, b) = histogram[b];
     }
     for (const unsigned int threads : {1u, 2u, 3u, 0u})
-      EXPECT_TRUE (computeSurfaceDistanceHistograms (rows, bins, range, local, threads) == expected)
+      EXPECT_TRUE (surfaceHistograms (rows, bins, range, local, threads) == expected)
           << "local " << local << ", " << threads << " threads";
   }
 }
@@ -230,17 +298,16 @@ TEST (GDMHistograms, SurfaceAndLocalHistogramsInOnePassEqualPlainCounts)
       expected (i, bins + b) = local[b];
   }
   for (const unsigned int threads : {1u, 2u, 3u, 0u})
-    EXPECT_TRUE (computeSurfaceAndLocalDistanceHistograms (rows, bins, range, local_bins, local_range, threads) ==
-                 expected)
+    EXPECT_TRUE (surfaceAndLocalHistograms (rows, bins, range, local_bins, local_range, threads) == expected)
         << threads << " threads";
   // A row with nothing below the local range, bad bin counts and ranges give no signature.
   rows.row (2).setConstant (1.f);
-  EXPECT_EQ (computeSurfaceAndLocalDistanceHistograms (rows, bins, range, local_bins, local_range).size (), 0);
-  EXPECT_EQ (computeSurfaceAndLocalDistanceHistograms (rows, bins, range, local_bins, 2.f).cols (), bins + local_bins);
-  EXPECT_EQ (computeSurfaceAndLocalDistanceHistograms (rows, bins, range, 0, 2.f).size (), 0);
-  EXPECT_EQ (computeSurfaceAndLocalDistanceHistograms (rows, bins, -1.f, local_bins, 2.f).size (), 0);
+  EXPECT_EQ (surfaceAndLocalHistograms (rows, bins, range, local_bins, local_range).size (), 0);
+  EXPECT_EQ (surfaceAndLocalHistograms (rows, bins, range, local_bins, 2.f).cols (), bins + local_bins);
+  EXPECT_EQ (surfaceAndLocalHistograms (rows, bins, range, 0, 2.f).size (), 0);
+  EXPECT_EQ (surfaceAndLocalHistograms (rows, bins, -1.f, local_bins, 2.f).size (), 0);
   rows (0, 0) = std::numeric_limits<float>::quiet_NaN ();
-  EXPECT_EQ (computeSurfaceAndLocalDistanceHistograms (rows, bins, range, local_bins, 2.f).size (), 0);
+  EXPECT_EQ (surfaceAndLocalHistograms (rows, bins, range, local_bins, 2.f).size (), 0);
 }
 
 TEST (GDMHistograms, CentralityClassesSplitTheDistanceBins)
@@ -253,38 +320,36 @@ TEST (GDMHistograms, CentralityClassesSplitTheDistanceBins)
   // is unreachable. 2 distance bins over [0, 4]: below 2 → bin 0, else bin 1. Column b·2 + c.
   RowMajorMatrixXf expected (2, 4);
   expected << 0.5f, 0.f, 0.f, 0.5f, 0.5f, 0.25f, 0.f, 0.25f;
-  EXPECT_TRUE (computeCentralityDistanceHistograms (rows, 2, 4.f, 2) == expected)
-      << computeCentralityDistanceHistograms (rows, 2, 4.f, 2);
+  EXPECT_TRUE (centralityHistograms (rows, 2, 4.f, 2) == expected) << centralityHistograms (rows, 2, 4.f, 2);
   // One class is the plain surface histogram.
-  EXPECT_TRUE (computeCentralityDistanceHistograms (rows, 2, 4.f, 1) ==
-               computeSurfaceDistanceHistograms (rows, 2, 4.f));
-  EXPECT_EQ (computeCentralityDistanceHistograms (rows, 2, 4.f, 0).size (), 0);
-  EXPECT_EQ (computeCentralityDistanceHistograms (rows, 2, 0.f, 2).size (), 0);
+  EXPECT_TRUE (centralityHistograms (rows, 2, 4.f, 1) == surfaceHistograms (rows, 2, 4.f));
+  EXPECT_EQ (centralityHistograms (rows, 2, 4.f, 0).size (), 0);
+  EXPECT_EQ (centralityHistograms (rows, 2, 0.f, 2).size (), 0);
   RowMajorMatrixXf bad = rows;
   bad (0, 0) = -1.f;
-  EXPECT_EQ (computeCentralityDistanceHistograms (bad, 2, 4.f, 2).size (), 0);
+  EXPECT_EQ (centralityHistograms (bad, 2, 4.f, 2).size (), 0);
 }
 
 TEST (GDMHistograms, NormalisedSpectrumOfClosedForms)
 {
   // The distances of an equilateral triangle: eigenvalues 2, −1, −1, magnitudes summing to 4.
   Eigen::MatrixXf triangle = Eigen::MatrixXf::Ones (3, 3) - Eigen::MatrixXf::Identity (3, 3);
-  const Eigen::RowVectorXf spectrum = normalisedGDMSpectrum (triangle, 3);
+  const Eigen::RowVectorXf spectrum = gdmSpectrum (triangle, 3);
   ASSERT_EQ (spectrum.size (), 3);
   EXPECT_NEAR (spectrum[0], 0.5f, 1e-6f);
   EXPECT_NEAR (spectrum[1], 0.25f, 1e-6f);
   EXPECT_NEAR (spectrum[2], 0.25f, 1e-6f);
-  EXPECT_TRUE (normalisedGDMSpectrum (7.5f * triangle, 2).isApprox (spectrum.head (2), 1e-6f));
-  EXPECT_TRUE (normalisedGDMSpectrum (Eigen::MatrixXf::Zero (3, 3), 2).isZero ());
-  EXPECT_EQ (normalisedGDMSpectrum (triangle, 0).size (), 0);
-  EXPECT_EQ (normalisedGDMSpectrum (triangle, 4).size (), 0);
+  EXPECT_TRUE (gdmSpectrum (7.5f * triangle, 2).isApprox (spectrum.head (2), 1e-6f));
+  EXPECT_TRUE (gdmSpectrum (Eigen::MatrixXf::Zero (3, 3), 2).isZero ());
+  EXPECT_EQ (gdmSpectrum (triangle, 0).size (), 0);
+  EXPECT_EQ (gdmSpectrum (triangle, 4).size (), 0);
   triangle (0, 1) = std::numeric_limits<float>::quiet_NaN ();
-  EXPECT_EQ (normalisedGDMSpectrum (triangle, 2).size (), 0);
+  EXPECT_EQ (gdmSpectrum (triangle, 2).size (), 0);
 }
 
 TEST (GDMHistograms, AllZeroDistancesFillTheFirstBin)
 {
-  const RowMajorMatrixXf h = computeGDMHistograms (Eigen::MatrixXf::Zero (3, 3), 4);
+  const RowMajorMatrixXf h = gdmHistograms (Eigen::MatrixXf::Zero (3, 3), 4);
   ASSERT_EQ (h.rows (), 3);
   EXPECT_TRUE (h.col (0).isOnes ());
   EXPECT_TRUE (h.rightCols (3).isZero ());
@@ -292,14 +357,14 @@ TEST (GDMHistograms, AllZeroDistancesFillTheFirstBin)
 
 TEST (GDMHistograms, RejectsInvalidInput)
 {
-  EXPECT_EQ (computeGDMHistograms (Eigen::MatrixXf::Ones (3, 3), 0).size (), 0);
-  EXPECT_EQ (computeGDMHistograms (Eigen::MatrixXf::Zero (1, 1), 4).size (), 0);
-  EXPECT_EQ (computeGDMHistograms (Eigen::MatrixXf::Zero (2, 3), 4).size (), 0);
+  EXPECT_EQ (gdmHistograms (Eigen::MatrixXf::Ones (3, 3), 0).size (), 0);
+  EXPECT_EQ (gdmHistograms (Eigen::MatrixXf::Zero (1, 1), 4).size (), 0);
+  EXPECT_EQ (gdmHistograms (Eigen::MatrixXf::Zero (2, 3), 4).size (), 0);
   Eigen::MatrixXf bad = Eigen::MatrixXf::Ones (3, 3);
   bad (0, 1) = -1.f;
-  EXPECT_EQ (computeGDMHistograms (bad, 4).size (), 0);
+  EXPECT_EQ (gdmHistograms (bad, 4).size (), 0);
   bad (0, 1) = std::numeric_limits<float>::quiet_NaN ();
-  EXPECT_EQ (computeGDMHistograms (bad, 4).size (), 0);
+  EXPECT_EQ (gdmHistograms (bad, 4).size (), 0);
 }
 
 TEST (GDMHistogramSignature, OutputsNHistogramsOfBBinsSummingToOne)
@@ -685,7 +750,7 @@ TEST (SignaturePipeline, PaperParametersGiveThePaperHistograms)
   EXPECT_EQ (paper.histogram_source, HistogramSource::REFERENCE_POINTS);
   EXPECT_EQ (paper.histogram_range, HistogramRange::MAXIMUM);
   const SignatureResult result = signatureOf (ellipsoid (), smallSignature ());
-  EXPECT_TRUE (result.signature == computeGDMHistograms (normaliseGDM (result.gdm), 16));
+  EXPECT_TRUE (result.signature == gdmHistograms (normaliseGDM (result.gdm), 16));
 }
 
 TEST (SignaturePipeline, SurfaceVariantCountsTheDistancesToEveryPoint)
@@ -780,7 +845,7 @@ TEST (SignaturePipeline, SpectrumIsAppendedToEveryRow)
   parameters.spectrum_values = 6;
   const SignatureResult result = signatureOf (ellipsoid (), parameters);
   ASSERT_EQ (result.signature.cols (), 16 + 6);
-  const Eigen::RowVectorXf spectrum = normalisedGDMSpectrum (result.gdm, 6);
+  const Eigen::RowVectorXf spectrum = gdmSpectrum (result.gdm, 6);
   for (Eigen::Index i = 0; i < result.signature.rows (); ++i)
     EXPECT_TRUE (result.signature.row (i).tail (6) == spectrum) << i;
   parameters.spectrum_values = 0;

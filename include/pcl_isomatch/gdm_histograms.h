@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include <string>
+
 namespace pcl
 {
 namespace isomatch
@@ -28,21 +30,26 @@ normaliseGDM (const Eigen::MatrixXf &gdm);
   * histogram is normalised to sum 1 (each of the N − 1 entries adds 1 / (N − 1)).
   * \param[in] normalised_gdm an N×N matrix, N ≥ 2, of finite non-negative entries
   * \param[in] bins the number B of bins, at least 1
-  * \return the N×B signature; an empty matrix (after a PCL_ERROR) on invalid input
+  * \param[out] histograms the N×B signature
+  * \param[out] error one line naming the function and what is wrong, set when false is returned
+  * \return false on invalid input
   */
-RowMajorMatrixXf
-computeGDMHistograms (const Eigen::MatrixXf &normalised_gdm, int bins);
+bool
+computeGDMHistograms (const Eigen::MatrixXf &normalised_gdm, int bins, RowMajorMatrixXf &histograms,
+                      std::string &error);
 
 /** \brief As computeGDMHistograms (normalised_gdm, bins), with the B equal bins over [0, range]
   * instead of [0, max]: entries at or beyond \a range fall in the last bin.
   * \param[in] gdm an N×N matrix, N ≥ 2, of finite non-negative entries
   * \param[in] bins the number B of bins, at least 1
   * \param[in] range the upper end of the bins, positive and finite; in the units of \a gdm
-  * \return the N×B signature, rows summing to 1; an empty matrix (after a PCL_ERROR) on invalid
-  * input
+  * \param[out] histograms the N×B signature, rows summing to 1
+  * \param[out] error one line, set when false is returned
+  * \return false on invalid input
   */
-RowMajorMatrixXf
-computeGDMHistograms (const Eigen::MatrixXf &gdm, int bins, float range);
+bool
+computeGDMHistograms (const Eigen::MatrixXf &gdm, int bins, float range, RowMajorMatrixXf &histograms,
+                      std::string &error);
 
 /** \brief For each reference point, the histogram of its geodesic distances to every point of
   * the surface (a row of GeodesicFPS's surface distances), over B equal bins on [0, range].
@@ -61,11 +68,13 @@ computeGDMHistograms (const Eigen::MatrixXf &gdm, int bins, float range);
   * last bin
   * \param[in] threads the rows are counted on this many threads, 0 for one per processor (the
   * result does not depend on it)
-  * \return the N×B signature; an empty matrix (after a PCL_ERROR) on invalid input
+  * \param[out] histograms the N×B signature
+  * \param[out] error one line, set when false is returned
+  * \return false on invalid input
   */
-RowMajorMatrixXf
-computeSurfaceDistanceHistograms (const RowMajorMatrixXf &surface_distances, int bins, float range, bool local = false,
-                                  unsigned int threads = 1);
+bool
+computeSurfaceDistanceHistograms (const RowMajorMatrixXf &surface_distances, int bins, float range, bool local,
+                                  unsigned int threads, RowMajorMatrixXf &histograms, std::string &error);
 
 /** \brief computeSurfaceDistanceHistograms (surface_distances, bins, range) and
   * computeSurfaceDistanceHistograms (surface_distances, local_bins, local_range, true) side by
@@ -76,12 +85,14 @@ computeSurfaceDistanceHistograms (const RowMajorMatrixXf &surface_distances, int
   * \param[in] local_bins the number L of bins of the local histograms, at least 1
   * \param[in] local_range their upper end, positive and finite
   * \param[in] threads as for computeSurfaceDistanceHistograms
-  * \return the N × (B + L) matrix of both signatures; an empty matrix (after a PCL_ERROR) when
-  * either would be empty
+  * \param[out] histograms the N × (B + L) matrix of both signatures
+  * \param[out] error one line, set when false is returned
+  * \return false when either computeSurfaceDistanceHistograms would refuse its input
   */
-RowMajorMatrixXf
+bool
 computeSurfaceAndLocalDistanceHistograms (const RowMajorMatrixXf &surface_distances, int bins, float range,
-                                          int local_bins, float local_range, unsigned int threads = 1);
+                                          int local_bins, float local_range, unsigned int threads,
+                                          RowMajorMatrixXf &histograms, std::string &error);
 
 /** \brief For each reference point, the joint histogram of (geodesic distance to a surface
   * point, how central that point is): B distance bins over [0, range] (the last one open above)
@@ -97,21 +108,25 @@ computeSurfaceAndLocalDistanceHistograms (const RowMajorMatrixXf &surface_distan
   * \param[in] bins the number B of distance bins, at least 1
   * \param[in] range the upper end of the distance bins, positive and finite
   * \param[in] classes the number C of centrality classes, at least 1
-  * \return the N × (B·C) signature; an empty matrix (after a PCL_ERROR) on invalid input
+  * \param[out] histograms the N × (B·C) signature
+  * \param[out] error one line, set when false is returned
+  * \return false on invalid input
   */
-RowMajorMatrixXf
-computeCentralityDistanceHistograms (const RowMajorMatrixXf &surface_distances, int bins, float range, int classes);
+bool
+computeCentralityDistanceHistograms (const RowMajorMatrixXf &surface_distances, int bins, float range, int classes,
+                                     RowMajorMatrixXf &histograms, std::string &error);
 
 /** \brief The S largest magnitudes of the GDM's eigenvalues, each divided by the sum of all N
   * magnitudes: a global, isometry-, permutation- and scale-invariant summary of the whole matrix
   * (its singular values, as in Smeets et al.'s SD-GDM), in [0, 1] and summing to at most 1.
   * \param[in] gdm an N×N symmetric matrix of finite entries
   * \param[in] values the number S of values, 1 ≤ S ≤ N
-  * \return a row of S values, descending; empty (after a PCL_ERROR) on invalid input, all zero
-  * for an all-zero matrix
+  * \param[out] spectrum a row of S values, descending; all zero for an all-zero matrix
+  * \param[out] error one line, set when false is returned
+  * \return false on invalid input
   */
-Eigen::RowVectorXf
-normalisedGDMSpectrum (const Eigen::MatrixXf &gdm, int values);
+bool
+normalisedGDMSpectrum (const Eigen::MatrixXf &gdm, int values, Eigen::RowVectorXf &spectrum, std::string &error);
 
 /** \brief The mean of the off-diagonal entries of a square matrix (accumulated in double): the
   * average geodesic distance between two reference points, a scale of the shape that, unlike

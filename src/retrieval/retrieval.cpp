@@ -1,7 +1,5 @@
 #include <pcl_isomatch/retrieval/retrieval.h>
 
-#include <pcl/console/print.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -185,16 +183,6 @@ evaluateRetrieval (const Eigen::MatrixXd &dissimilarity, const std::vector<std::
   }
   scores = std::move (result);
   return true;
-}
-
-RetrievalScores
-evaluateRetrieval (const Eigen::MatrixXd &dissimilarity, const std::vector<std::string> &labels)
-{
-  RetrievalScores scores;
-  std::string error;
-  if (!evaluateRetrieval (dissimilarity, labels, scores, error))
-    PCL_ERROR ("[pcl::isomatch::evaluateRetrieval] %s\n", error.c_str ());
-  return scores;
 }
 } // namespace isomatch
 } // namespace pcl

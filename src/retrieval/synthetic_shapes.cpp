@@ -4,7 +4,6 @@
 
 #include "synthetic_meshing.h"
 
-#include <pcl/console/print.h>
 #include <pcl/io/ply_io.h>
 
 #include <cmath>
@@ -316,15 +315,15 @@ const ShapeClass shape_classes[] = {{"sheet", makeSheet}, {"strip", makeStrip}, 
                                     {"star", makeStar},   {"figure", makeFigure}, {"quadruped", makeQuadruped}};
 } // namespace
 
-std::vector<SyntheticShape>
-makeSyntheticCollection (const SyntheticCollectionOptions &options)
+bool
+makeSyntheticCollection (const SyntheticCollectionOptions &options, std::vector<SyntheticShape> &collection,
+                         std::string &error)
 {
   if (options.members_per_class < 1 || options.resolution < 1)
   {
-    PCL_ERROR ("[pcl::isomatch::makeSyntheticCollection] members per class (%d) and resolution "
-               "(%d) must be at least 1\n",
-               options.members_per_class, options.resolution);
-    return {};
+    error = "the synthetic collection's members per class (" + std::to_string (options.members_per_class) +
+            ") and resolution (" + std::to_string (options.resolution) + ") must be at least 1";
+    return false;
   }
   std::vector<SyntheticShape> shapes;
   unsigned stream = 0;
@@ -341,7 +340,8 @@ makeSyntheticCollection (const SyntheticCollectionOptions &options)
     }
     ++stream;
   }
-  return shapes;
+  collection = std::move (shapes);
+  return true;
 }
 
 bool

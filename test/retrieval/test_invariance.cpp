@@ -33,7 +33,12 @@ constexpr int kReferencePoints = 128;
 const std::vector<pcl::isomatch::SyntheticShape> &
 collection ()
 {
-  static const auto shapes = pcl::isomatch::makeSyntheticCollection ();
+  static const auto shapes = [] {
+    std::vector<pcl::isomatch::SyntheticShape> made;
+    std::string error;
+    EXPECT_TRUE (pcl::isomatch::makeSyntheticCollection ({}, made, error)) << error;
+    return made;
+  }();
   return shapes;
 }
 

@@ -188,9 +188,6 @@ TEST (EvaluateRetrieval, RejectsBadInputWithOneLine)
   EXPECT_FALSE (evaluateRetrieval (Eigen::MatrixXd::Zero (2, 2), {"a", "b"}, scores, error));
   EXPECT_FALSE (error.empty ());
   EXPECT_EQ (error.find ('\n'), std::string::npos);
-
-  // The PCL_ERROR flavour returns empty scores instead.
-  EXPECT_EQ (evaluateRetrieval (Eigen::MatrixXd::Zero (3, 3), {"a", "a"}).evaluated_queries, 0);
 }
 
 TEST (EvaluateRetrieval, DiagonalIsIgnored)

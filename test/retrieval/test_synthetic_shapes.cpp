@@ -28,6 +28,16 @@ using pcl::isomatch::writeSyntheticCollection;
 
 namespace
 {
+// The collection of \a options, which must be valid.
+std::vector<SyntheticShape>
+collectionOf (const SyntheticCollectionOptions &options = {})
+{
+  std::vector<SyntheticShape> shapes;
+  std::string error;
+  EXPECT_TRUE (makeSyntheticCollection (options, shapes, error)) << error;
+  return shapes;
+}
+
 constexpr double pi = 3.141592653589793238463;
 
 struct Mesh
@@ -247,7 +257,7 @@ protected:
   static void
   SetUpTestSuite ()
   {
-    shapes_ = new std::vector<SyntheticShape> (makeSyntheticCollection ());
+    shapes_ = new std::vector<SyntheticShape> (collectionOf ());
   }
 
   static void
@@ -411,10 +421,10 @@ TEST (SyntheticShapes, SameSeedSameCollectionOtherSeedOther)
 {
   SyntheticCollectionOptions options;
   options.members_per_class = 2;
-  const auto first = makeSyntheticCollection (options);
-  const auto again = makeSyntheticCollection (options);
+  const auto first = collectionOf (options);
+  const auto again = collectionOf (options);
   options.seed = 7;
-  const auto other = makeSyntheticCollection (options);
+  const auto other = collectionOf (options);
   ASSERT_EQ (first.size (), again.size ());
   ASSERT_EQ (first.size (), other.size ());
   for (std::size_t i = 0; i < first.size (); ++i)
@@ -430,9 +440,9 @@ TEST (SyntheticShapes, ResolutionMultipliesTheDensity)
 {
   SyntheticCollectionOptions options;
   options.members_per_class = 1;
-  const auto coarse = makeSyntheticCollection (options);
+  const auto coarse = collectionOf (options);
   options.resolution = 2;
-  const auto fine = makeSyntheticCollection (options);
+  const auto fine = collectionOf (options);
   ASSERT_EQ (coarse.size (), fine.size ());
   for (std::size_t i = 0; i < coarse.size (); ++i)
   {
@@ -445,18 +455,23 @@ TEST (SyntheticShapes, ResolutionMultipliesTheDensity)
 TEST (SyntheticShapes, RejectsOptionsBelowOne)
 {
   SyntheticCollectionOptions options;
+  std::vector<SyntheticShape> shapes;
+  std::string error;
   options.members_per_class = 0;
-  EXPECT_TRUE (makeSyntheticCollection (options).empty ());
+  EXPECT_FALSE (makeSyntheticCollection (options, shapes, error));
+  EXPECT_NE (error.find ("members per class (0)"), std::string::npos) << error;
   options.members_per_class = 1;
   options.resolution = 0;
-  EXPECT_TRUE (makeSyntheticCollection (options).empty ());
+  EXPECT_FALSE (makeSyntheticCollection (options, shapes, error));
+  EXPECT_NE (error.find ("resolution (0)"), std::string::npos) << error;
+  EXPECT_TRUE (shapes.empty ());
 }
 
 TEST (SyntheticShapes, WrittenFilesReadBackIdentically)
 {
   SyntheticCollectionOptions options;
   options.members_per_class = 1;
-  const auto shapes = makeSyntheticCollection (options);
+  const auto shapes = collectionOf (options);
   const std::string folder = temporaryFolder ("synthetic_round_trip") + "/nested";
   std::string error;
   ASSERT_TRUE (writeSyntheticCollection (shapes, folder, error)) << error;
@@ -485,7 +500,7 @@ TEST (SyntheticShapes, WritingIntoAFileFailsWithOneLine)
   SyntheticCollectionOptions options;
   options.members_per_class = 1;
   std::string error;
-  EXPECT_FALSE (writeSyntheticCollection (makeSyntheticCollection (options), file, error));
+  EXPECT_FALSE (writeSyntheticCollection (collectionOf (options), file, error));
   EXPECT_NE (error.find (file), std::string::npos) << error;
   EXPECT_EQ (error.find ('\n'), std::string::npos);
 }

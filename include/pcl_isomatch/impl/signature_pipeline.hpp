@@ -15,7 +15,9 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <string>
 #include <tuple>
+#include <utility>
 
 namespace pcl
 {
@@ -143,13 +145,14 @@ selectUsablePoints (const pcl::PointCloud<PointInT> &cloud, const pcl::IndicesCo
 
 /** \brief The row histograms of the settings: the paper's (GDM rows over [0, max] of the
   * normalised GDM) or a variant. Every range is a multiple of a distance of the shape itself, so
-  * the histograms do not change with its scale. */
-inline RowMajorMatrixXf
+  * the histograms do not change with its scale.
+  * \return false with \a error (one line) when the distances cannot be counted */
+inline bool
 histograms (const Eigen::MatrixXf &gdm, const RowMajorMatrixXf *surface_distances,
-            const SignatureParameters &parameters, unsigned int threads)
+            const SignatureParameters &parameters, unsigned int threads, RowMajorMatrixXf &rows, std::string &error)
 {
   if (!surface_distances && parameters.histogram_range == HistogramRange::MAXIMUM)
-    return computeGDMHistograms (normaliseGDM (gdm), parameters.bins);
+    return computeGDMHistograms (normaliseGDM (gdm), parameters.bins, rows, error);
   const float mean = meanOffDiagonal (gdm);
   float range = kMeanRangeFactor * mean;
   if (parameters.histogram_range == HistogramRange::MAXIMUM)
@@ -158,41 +161,40 @@ histograms (const Eigen::MatrixXf &gdm, const RowMajorMatrixXf *surface_distance
   if (!(range > 0.f))
     range = 1.f;
   if (!surface_distances)
-    return computeGDMHistograms (gdm, parameters.bins, range);
+    return computeGDMHistograms (gdm, parameters.bins, range, rows, error);
   const float local_range = mean > 0.f ? kLocalRangeFactor * mean : 1.f;
   // The global histograms, followed by the local ones when one pass counts both (without
   // centrality classes).
   const bool one_pass = parameters.centrality_classes <= 1 && parameters.local_bins > 0;
-  const RowMajorMatrixXf counted =
+  RowMajorMatrixXf counted;
+  const bool ok =
       one_pass ? computeSurfaceAndLocalDistanceHistograms (*surface_distances, parameters.bins, range,
-                                                           parameters.local_bins, local_range, threads)
+                                                           parameters.local_bins, local_range, threads, counted, error)
       : parameters.centrality_classes > 1
           ? computeCentralityDistanceHistograms (*surface_distances, parameters.bins, range,
-                                                 parameters.centrality_classes)
-          : computeSurfaceDistanceHistograms (*surface_distances, parameters.bins, range, false, threads);
-  if (counted.size () == 0)
-    return {};
+                                                 parameters.centrality_classes, counted, error)
+          : computeSurfaceDistanceHistograms (*surface_distances, parameters.bins, range, false, threads, counted,
+                                              error);
+  if (!ok)
+    return false;
   RowMajorMatrixXf local (counted.rows (), 0);
-  if (parameters.local_bins > 0 && !one_pass)
-  {
-    local = computeSurfaceDistanceHistograms (*surface_distances, parameters.local_bins, local_range, true, threads);
-    if (local.size () == 0)
-      return {};
-  }
+  if (parameters.local_bins > 0 && !one_pass &&
+      !computeSurfaceDistanceHistograms (*surface_distances, parameters.local_bins, local_range, true, threads, local,
+                                         error))
+    return false;
   Eigen::RowVectorXf spectrum (0);
-  if (parameters.spectrum_values > 0)
-  {
-    spectrum = normalisedGDMSpectrum (gdm, parameters.spectrum_values);
-    if (spectrum.size () == 0)
-      return {};
-  }
+  if (parameters.spectrum_values > 0 && !normalisedGDMSpectrum (gdm, parameters.spectrum_values, spectrum, error))
+    return false;
   if (local.cols () == 0 && spectrum.size () == 0)
-    return counted;
-  RowMajorMatrixXf rows (counted.rows (), counted.cols () + local.cols () + spectrum.size ());
+  {
+    rows = std::move (counted);
+    return true;
+  }
+  rows.resize (counted.rows (), counted.cols () + local.cols () + spectrum.size ());
   rows.leftCols (counted.cols ()) = counted;
   rows.middleCols (counted.cols (), local.cols ()) = local;
   rows.rightCols (spectrum.size ()) = spectrum.replicate (counted.rows (), 1);
-  return rows;
+  return true;
 }
 } // namespace detail
 
@@ -306,12 +308,12 @@ computeSignatureStages (const typename pcl::PointCloud<PointInT>::ConstPtr &clou
   stages.fps_seconds = detail::secondsSince (start);
 
   start = Clock::now ();
-  stages.signature =
-      detail::histograms (stages.gdm, surface_histograms ? &surface_distances : nullptr, parameters, threads);
-  if (stages.signature.size () == 0)
+  std::string histogram_error;
+  if (!detail::histograms (stages.gdm, surface_histograms ? &surface_distances : nullptr, parameters, threads,
+                           stages.signature, histogram_error))
   {
-    error = "the histograms could not be computed from the geodesic distances (see the message above); "
-            "check the surface for degenerate or duplicated points";
+    error = "the histograms could not be computed from the geodesic distances (" + histogram_error +
+            "); check the surface for degenerate or duplicated points";
     return false;
   }
   stages.histogram_seconds = detail::secondsSince (start);

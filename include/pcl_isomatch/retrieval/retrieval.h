@@ -87,11 +87,5 @@ struct RetrievalScores
 bool
 evaluateRetrieval (const Eigen::MatrixXd &dissimilarity, const std::vector<std::string> &labels,
                    RetrievalScores &scores, std::string &error);
-
-/** \brief As above, reporting bad input with PCL_ERROR.
-  * \return the scores, or default scores with evaluated_queries == 0 on bad input
-  */
-RetrievalScores
-evaluateRetrieval (const Eigen::MatrixXd &dissimilarity, const std::vector<std::string> &labels);
 } // namespace isomatch
 } // namespace pcl

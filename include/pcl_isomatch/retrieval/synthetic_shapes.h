@@ -45,10 +45,13 @@ struct SyntheticCollectionOptions
   * The same options give the same meshes. A member depends on the seed, its class, its index
   * and members_per_class (roll and bend angles are spread over the members).
   * \param[in] options members per class, seed and mesh resolution
-  * \return the shapes grouped by class; empty (with PCL_ERROR) when an option is below 1
+  * \param[out] shapes the shapes grouped by class
+  * \param[out] error one line, set when false is returned
+  * \return false when an option is below 1
   */
-std::vector<SyntheticShape>
-makeSyntheticCollection (const SyntheticCollectionOptions &options = {});
+bool
+makeSyntheticCollection (const SyntheticCollectionOptions &options, std::vector<SyntheticShape> &shapes,
+                         std::string &error);
 
 /** \brief Write each shape as a binary PLY file `<folder>/<name>.ply`, creating the folder if
   * missing. Files are written atomically (writeFileAtomically).

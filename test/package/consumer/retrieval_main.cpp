@@ -14,7 +14,13 @@ main ()
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j)
       dissimilarity (i, j) = i == j ? 0.0 : (labels[i] == labels[j] ? 1.0 + 0.1 * (i + j) : 5.0 + 0.1 * (i + j));
-  const pcl::isomatch::RetrievalScores scores = pcl::isomatch::evaluateRetrieval (dissimilarity, labels);
+  pcl::isomatch::RetrievalScores scores;
+  std::string error;
+  if (!pcl::isomatch::evaluateRetrieval (dissimilarity, labels, scores, error))
+  {
+    std::cerr << error << "\n";
+    return 1;
+  }
   std::cout << "first tier: " << scores.first_tier << "\n";
   return scores.nearest_neighbour == 1.0 && scores.first_tier == 1.0 ? 0 : 1;
 }

@@ -36,6 +36,7 @@ add_library(pcl_isomatch
   src/batched_shortest_paths.cpp
   src/chi_square_distance.cpp
   src/chi_square_kernels.cpp
+  src/depth_scan_simulation.cpp
   src/esig_estimation.cpp
   src/file_extension.cpp
   src/gdm_histogram_signature.cpp

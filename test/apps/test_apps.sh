@@ -62,6 +62,10 @@ check "GDM signature matches its mesh with -method gdm" grep -q "^dissimilarity:
 check "retrieval's default method is spectral" grep -q "^spectral," "$scratch/retrieval_default/metrics.csv"
 "$apps/pcl_isomatch_sample" "$shape" "$scratch/tube0_cloud.pcd" -samples 2000 > /dev/null 2>&1
 check "sample writes 2000 points" grep -aq "^POINTS 2000" "$scratch/tube0_cloud.pcd"
+"$apps/pcl_isomatch_scan" "$shape" "$scratch/tube0_scan.pcd" -seed 3 -views 2 > /dev/null 2>&1
+check "scan writes an x y z cloud" grep -aq "^FIELDS x y z$" "$scratch/tube0_scan.pcd"
+"$apps/pcl_isomatch_signature" "$scratch/tube0_scan.pcd" "$scratch/tube0_scan_signature.pcd" -n 32 > /dev/null 2>&1
+check "a scan has a signature" test -s "$scratch/tube0_scan_signature.pcd"
 
 check_refused "signature of a missing file" "$scratch/x.pcd" "$apps/pcl_isomatch_signature" "$scratch/none.ply" "$scratch/x.pcd"
 check_refused "signature into a missing folder" "$scratch/no/x.pcd" "$apps/pcl_isomatch_signature" "$shape" "$scratch/no/x.pcd" "${small[@]}"
@@ -72,6 +76,11 @@ check_refused "match of different N" "$scratch/none" "$apps/pcl_isomatch_match" 
 check_refused "retrieval of a missing folder" "$scratch/r2" "$apps/pcl_isomatch_retrieval" "$scratch/none" "$scratch/r2"
 check_refused "retrieval with an unknown method" "$scratch/r3" "$apps/pcl_isomatch_retrieval" "$scratch/collection" "$scratch/r3" -methods blossom
 check_refused "sample of a missing file" "$scratch/c.pcd" "$apps/pcl_isomatch_sample" "$scratch/none.off" "$scratch/c.pcd"
+check_refused "scan of a missing file" "$scratch/c.pcd" "$apps/pcl_isomatch_scan" "$scratch/none.off" "$scratch/c.pcd"
+check_refused "scan of 0 views" "$scratch/c.pcd" "$apps/pcl_isomatch_scan" "$shape" "$scratch/c.pcd" -views 0
+check_refused "scan of a malformed resolution" "$scratch/c.pcd" "$apps/pcl_isomatch_scan" "$shape" "$scratch/c.pcd" -resolution 640
+check_refused "scan from inside the mesh" "$scratch/c.pcd" "$apps/pcl_isomatch_scan" "$shape" "$scratch/c.pcd" -distance 0.5
+check_refused "scan into a missing folder" "$scratch/no/c.pcd" "$apps/pcl_isomatch_scan" "$shape" "$scratch/no/c.pcd"
 
 check_refused "match of different B" "$scratch/none" "$apps/pcl_isomatch_match" "$scratch/tube0_gdm.pcd" "$shape" "${small[@]}" -method gdm -bins 8
 check_refused "GDM option with the spectral method" "$scratch/x.pcd" "$apps/pcl_isomatch_signature" "$shape" "$scratch/x.pcd" -bins 8
@@ -91,6 +100,7 @@ head -c 2000 "$shape" > "$scratch/cut_mesh.ply"
 for input in folder.ply empty.ply mesh_behind.pcd cut_mesh.ply; do
   check_refused "signature of $input" "$scratch/x.pcd" "$apps/pcl_isomatch_signature" "$scratch/$input" "$scratch/x.pcd" "${small[@]}"
   check_refused "sample of $input" "$scratch/c.pcd" "$apps/pcl_isomatch_sample" "$scratch/$input" "$scratch/c.pcd"
+  check_refused "scan of $input" "$scratch/c.pcd" "$apps/pcl_isomatch_scan" "$scratch/$input" "$scratch/c.pcd"
   check_refused "match of $input" "$scratch/none" "$apps/pcl_isomatch_match" "$scratch/$input" "$scratch/tube0.pcd"
 done
 check_refused "sample into a missing folder" "$scratch/no/c.pcd" "$apps/pcl_isomatch_sample" "$shape" "$scratch/no/c.pcd"

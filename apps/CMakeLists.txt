@@ -2,6 +2,7 @@
 # -h text and log lines): a private static library, not installed.
 add_library(pcl_isomatch_tools STATIC
   common/command_line.cpp
+  common/mesh_tool_steps.cpp
   common/signature_option_parsing.cpp)
 target_include_directories(pcl_isomatch_tools PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(pcl_isomatch_tools PUBLIC pcl_isomatch)

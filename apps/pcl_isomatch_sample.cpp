@@ -1,8 +1,8 @@
 // pcl_isomatch_sample: draw an oriented point cloud (surfels) from a triangle mesh.
 
 #include "command_line.h"
+#include "mesh_tool_steps.h"
 
-#include <pcl_isomatch/mesh_io.h>
 #include <pcl_isomatch/surfel_sampling.h>
 
 #include <pcl/common/io.h>
@@ -78,25 +78,11 @@ main (int argc, char **argv)
   }
   const std::string &input = files[0], &output = files[1];
 
-  TicToc timer;
-  timer.tic ();
-  print_highlight ("Loading ");
-  print_value ("%s ", input.c_str ());
   pcl::PolygonMesh::Ptr mesh (new pcl::PolygonMesh);
-  if (!pcl::isomatch::loadMesh (input, *mesh, error))
-  {
-    print_info ("\n");
-    print_error ("%s\n", error.c_str ());
+  if (!pcl::isomatch::loadMeshLogged (input, *mesh))
     return 1;
-  }
-  print_info ("[done, ");
-  print_value ("%g", timer.toc ());
-  print_info (" ms : ");
-  print_value ("%u", mesh->cloud.width * mesh->cloud.height);
-  print_info (" vertices, ");
-  print_value ("%zu", mesh->polygons.size ());
-  print_info (" triangles]\n");
 
+  TicToc timer;
   timer.tic ();
   print_highlight ("Sampling ");
   print_value ("%zu", samples);
@@ -124,23 +110,11 @@ main (int argc, char **argv)
   print_value ("%g", timer.toc ());
   print_info (" ms]\n");
 
-  timer.tic ();
-  print_highlight ("Saving ");
-  print_value ("%s ", output.c_str ());
   pcl::PointCloud<pcl::PointXYZ> positions;
   if (positions_only)
     pcl::copyPointCloud (cloud, positions);
-  if (!(positions_only ? pcl::isomatch::saveCloud (output, positions, error)
-                       : pcl::isomatch::saveCloud (output, cloud, error)))
-  {
-    print_info ("\n");
-    print_error ("%s\n", error.c_str ());
-    return 1;
-  }
-  print_info ("[done, ");
-  print_value ("%g", timer.toc ());
-  print_info (" ms : ");
-  print_value ("%zu", cloud.size ());
-  print_info (" points]\n");
-  return 0;
+  return (positions_only ? pcl::isomatch::saveCloudLogged (output, positions)
+                         : pcl::isomatch::saveCloudLogged (output, cloud))
+             ? 0
+             : 1;
 }

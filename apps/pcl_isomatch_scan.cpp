@@ -1,9 +1,9 @@
 // pcl_isomatch_scan: what a depth camera sees of a mesh, as a bare x y z cloud.
 
 #include "command_line.h"
+#include "mesh_tool_steps.h"
 
 #include <pcl_isomatch/depth_scan_simulation.h>
-#include <pcl_isomatch/mesh_io.h>
 
 #include <pcl/console/parse.h>
 #include <pcl/console/print.h>
@@ -108,23 +108,11 @@ main (int argc, char **argv)
   }
   const std::string &input = files[0], &output = files[1];
 
-  TicToc timer;
-  timer.tic ();
-  print_highlight ("Loading ");
-  print_value ("%s ", input.c_str ());
   pcl::PolygonMesh::Ptr mesh (new pcl::PolygonMesh);
-  if (!pcl::isomatch::loadMesh (input, *mesh, error))
-  {
-    print_info ("\n");
-    print_error ("%s\n", error.c_str ());
+  if (!pcl::isomatch::loadMeshLogged (input, *mesh))
     return 1;
-  }
-  print_info ("[done, ");
-  print_value ("%g", timer.toc ());
-  print_info (" ms : ");
-  print_value ("%zu", mesh->polygons.size ());
-  print_info (" triangles]\n");
 
+  TicToc timer;
   timer.tic ();
   print_highlight ("Scanning ");
   print_value ("%d", views);
@@ -154,17 +142,5 @@ main (int argc, char **argv)
   print_value ("%zu", cloud.size ());
   print_info (" points]\n");
 
-  timer.tic ();
-  print_highlight ("Saving ");
-  print_value ("%s ", output.c_str ());
-  if (!pcl::isomatch::saveCloud (output, cloud, error))
-  {
-    print_info ("\n");
-    print_error ("%s\n", error.c_str ());
-    return 1;
-  }
-  print_info ("[done, ");
-  print_value ("%g", timer.toc ());
-  print_info (" ms]\n");
-  return 0;
+  return pcl::isomatch::saveCloudLogged (output, cloud) ? 0 : 1;
 }

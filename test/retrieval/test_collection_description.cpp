@@ -39,8 +39,10 @@ squareCollection (const std::filesystem::path &folder, double side)
 bool
 sameBits (const pcl::isomatch::RowMajorMatrixXf &a, const pcl::isomatch::RowMajorMatrixXf &b)
 {
+  // memcmp must not be given the null data of an empty matrix, even for 0 bytes.
   return a.rows () == b.rows () && a.cols () == b.cols () &&
-         std::memcmp (a.data (), b.data (), sizeof (float) * static_cast<std::size_t> (a.size ())) == 0;
+         (a.size () == 0 ||
+          std::memcmp (a.data (), b.data (), sizeof (float) * static_cast<std::size_t> (a.size ())) == 0);
 }
 
 bool

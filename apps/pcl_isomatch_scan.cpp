@@ -4,13 +4,13 @@
 #include "mesh_tool_steps.h"
 
 #include <pcl_isomatch/depth_scan_simulation.h>
+#include <pcl_isomatch/detail/text_values.h>
 
 #include <pcl/console/parse.h>
 #include <pcl/console/print.h>
 #include <pcl/console/time.h>
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -54,13 +54,14 @@ printHelp (const char *program)
   print_info ("    -h              = this help\n");
 }
 
-// "320x240" into its two positive sizes.
+// "640x480" into its two positive sizes.
 bool
 parseResolution (const std::string &text, int &width, int &height)
 {
-  char separator = 0, rest = 0;
-  return std::sscanf (text.c_str (), "%d%c%d%c", &width, &separator, &height, &rest) == 3 && separator == 'x' &&
-         width > 0 && height > 0;
+  const std::size_t x = text.find ('x');
+  return x != std::string::npos && text.find_first_of (" \t\n") == std::string::npos &&
+         pcl::isomatch::detail::parseWholeInteger (text.substr (0, x).c_str (), width) &&
+         pcl::isomatch::detail::parseWholeInteger (text.substr (x + 1).c_str (), height) && width > 0 && height > 0;
 }
 } // namespace
 

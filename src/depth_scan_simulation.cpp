@@ -19,6 +19,11 @@ namespace
 {
 using Triangle = std::array<std::size_t, 3>;
 
+// Bounds that keep a scan in memory: a 4096 × 4096 image, and 100 million pixels over all views
+// (a depth buffer of 8 bytes per pixel, a cloud of 16 bytes per point).
+constexpr long long kMaxPixels = 4096LL * 4096LL;
+constexpr long long kMaxScannedPixels = 100000000LL;
+
 // A pinhole camera at `position` looking at `target`: rows of `rotation` are its x (image right),
 // y (image down) and z (optical axis) in the mesh's frame.
 struct Camera
@@ -71,10 +76,18 @@ renderDepth (const std::vector<Eigen::Vector3d> &vertices, const std::vector<Tri
     const double area = (b.x () - a.x ()) * (c.y () - a.y ()) - (b.y () - a.y ()) * (c.x () - a.x ());
     if (!(std::abs (area) > 0.0))
       continue; // seen edge-on: no pixel centre lies strictly inside
-    const int x0 = std::max (0, static_cast<int> (std::floor (std::min ({a.x (), b.x (), c.x ()}) - 0.5)));
-    const int x1 = std::min (width - 1, static_cast<int> (std::ceil (std::max ({a.x (), b.x (), c.x ()}) - 0.5)));
-    const int y0 = std::max (0, static_cast<int> (std::floor (std::min ({a.y (), b.y (), c.y ()}) - 0.5)));
-    const int y1 = std::min (height - 1, static_cast<int> (std::ceil (std::max ({a.y (), b.y (), c.y ()}) - 0.5)));
+    // The pixels whose centres may lie inside, clamped in double: a narrow field of view puts
+    // vertices far outside the image, beyond what an int holds.
+    const auto first = [] (double low, int size) {
+      return static_cast<int> (std::clamp (std::floor (low - 0.5), 0.0, static_cast<double> (size)));
+    };
+    const auto last = [] (double high, int size) {
+      return static_cast<int> (std::clamp (std::ceil (high - 0.5), -1.0, size - 1.0));
+    };
+    const int x0 = first (std::min ({a.x (), b.x (), c.x ()}), width);
+    const int x1 = last (std::max ({a.x (), b.x (), c.x ()}), width);
+    const int y0 = first (std::min ({a.y (), b.y (), c.y ()}), height);
+    const int y1 = last (std::max ({a.y (), b.y (), c.y ()}), height);
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x)
       {
@@ -116,10 +129,11 @@ DepthScanSimulation::compute (pcl::PointCloud<pcl::PointXYZ> &output, std::strin
     error = "no mesh to scan; call setInputMesh first";
     return false;
   }
-  if (width_ < 1 || height_ < 1 || static_cast<long long> (width_) * height_ > 100000000LL)
+  const long long pixels = static_cast<long long> (width_) * height_;
+  if (width_ < 1 || height_ < 1 || pixels > kMaxPixels)
   {
     error = "the image size " + std::to_string (width_) + "×" + std::to_string (height_) +
-            " must be at least 1×1 and at most 100 million pixels";
+            " must be at least 1×1 and at most " + std::to_string (kMaxPixels) + " pixels";
     return false;
   }
   if (!(field_of_view_ > 0.0 && field_of_view_ < M_PI))
@@ -132,11 +146,19 @@ DepthScanSimulation::compute (pcl::PointCloud<pcl::PointXYZ> &output, std::strin
     error = "the camera distance must be above 1 bounding-sphere radius, so that the camera is outside the mesh";
     return false;
   }
-  if (directions_.empty () && views_ < 1)
+  const long long views = directions_.empty () ? views_ : static_cast<long long> (directions_.size ());
+  if (views < 1 || views * pixels > kMaxScannedPixels)
   {
-    error = "the number of views must be at least 1";
+    error = "the number of views must be at least 1, and views × pixels at most " + std::to_string (kMaxScannedPixels) +
+            " (" + std::to_string (views) + " views of " + std::to_string (pixels) + ")";
     return false;
   }
+  for (const Eigen::Vector3d &direction : directions_)
+    if (!(direction.norm () > 0.0) || !direction.allFinite ())
+    {
+      error = "a view direction must be a finite non-zero vector";
+      return false;
+    }
   if (!(noise_sigma_ >= 0.0 && noise_quantisation_ >= 0.0) || !std::isfinite (noise_sigma_) ||
       !std::isfinite (noise_quantisation_))
   {
@@ -205,11 +227,6 @@ DepthScanSimulation::compute (pcl::PointCloud<pcl::PointXYZ> &output, std::strin
   std::normal_distribution<double> noise (0.0, 1.0);
   for (const Eigen::Vector3d &direction : directions)
   {
-    if (!(direction.norm () > 0.0) || !direction.allFinite ())
-    {
-      error = "a view direction must be a finite non-zero vector";
-      return false;
-    }
     const Camera camera =
         cameraLookingAt (centre + centre_depth * direction.normalized (), centre, width_, height_, field_of_view_);
     cameras_.push_back (camera.position);
@@ -221,8 +238,9 @@ DepthScanSimulation::compute (pcl::PointCloud<pcl::PointXYZ> &output, std::strin
         if (!std::isfinite (d))
           continue;
         double inverse = 1.0 / d + inverse_sigma * noise (generator);
-        if (inverse_step > 0.0)
-          inverse = std::round (inverse / inverse_step) * inverse_step;
+        // A step too small to count in is no quantisation at all.
+        if (const double steps = inverse / inverse_step; inverse_step > 0.0 && std::isfinite (steps))
+          inverse = std::round (steps) * inverse_step;
         if (!(inverse > 0.0))
           continue; // noise beyond infinity: the sensor reports no depth there
         const double measured = 1.0 / inverse;
@@ -235,7 +253,8 @@ DepthScanSimulation::compute (pcl::PointCloud<pcl::PointXYZ> &output, std::strin
   }
   if (output.empty ())
   {
-    error = "no view sees the mesh (its triangles are all degenerate); give a mesh with area";
+    error = "no view sees any of the mesh: its triangles are degenerate or seen edge-on, or the noise puts every "
+            "depth beyond the sensor's range";
     return false;
   }
   output.width = static_cast<std::uint32_t> (output.size ());

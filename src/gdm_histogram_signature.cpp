@@ -4,6 +4,9 @@
 #include <pcl/impl/instantiate.hpp>
 #include <pcl/point_types.h>
 
+static_assert (pcl::isomatch::kDefaultSignatureColumns == 48,
+               "PCL_ISOMATCH_GDM_ROW_TYPES and point_types.h must register the default rows' width");
+
 #define PCL_INSTANTIATE_GDMHistogramSignatureWithOwnNormals(T, OutT)                                                   \
   template class pcl::isomatch::GDMHistogramSignature<T, T, OutT>;
 #define PCL_INSTANTIATE_GDMHistogramSignature(T, NT, OutT)                                                             \

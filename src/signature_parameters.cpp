@@ -225,7 +225,8 @@ SignatureParameters::validate () const
     return {"local_bins", "between 0 and 1024, and above 0 only with -variant surface"};
   if (centrality_classes < 0 || centrality_classes > 64 || (centrality_classes > 1 && !surface))
     return {"centrality", "between 0 and 64, and above 1 only with -variant surface"};
-  if (max_graph_points != 0 && max_graph_points < std::max<std::size_t> (reference_points, k + 1))
+  if (max_graph_points != 0 &&
+      max_graph_points < std::max (static_cast<std::size_t> (reference_points), static_cast<std::size_t> (k) + 1))
     return {"graph_points", "0 (never thin) or at least -n and above -k"};
   return {};
 }

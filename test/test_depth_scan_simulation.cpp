@@ -74,6 +74,26 @@ TEST (DepthScanSimulation, PlaneSeenFaceOnFillsItsPixelsAtExactDepth)
   EXPECT_TRUE (cloud.is_dense);
 }
 
+TEST (DepthScanSimulation, TiltedPlaneKeepsItsPointsOnThePlane)
+{
+  // Two large triangles tilted 60° away from the camera: depth interpolated linearly in the
+  // image (in 1 / z) keeps every point on the plane; interpolated linearly in z it would not.
+  const double tilt = 60.0 * M_PI / 180.0;
+  const Eigen::Vector3d u (1.0, 0.0, 0.0), v (0.0, std::cos (tilt), std::sin (tilt));
+  const std::vector<Eigen::Vector3d> corners = {-u - v, u - v, u + v, -u + v};
+  DepthScanSimulation scan;
+  scan.setInputMesh (shared (laplacian_test::makeMesh (corners, {{0, 1, 2}, {0, 2, 3}})));
+  scan.setViewDirections ({Eigen::Vector3d::UnitZ ()});
+  scan.setNoise (0.0, 0.0);
+  const Cloud cloud = scanned (scan);
+  ASSERT_GT (cloud.size (), 1000u);
+  const Eigen::Vector3d normal = u.cross (v);
+  double farthest = 0.0;
+  for (const auto &p : cloud)
+    farthest = std::max (farthest, std::abs (normal.dot (p.getVector3fMap ().cast<double> ())));
+  EXPECT_LT (farthest, 1e-5);
+}
+
 TEST (DepthScanSimulation, SphereShowsItsVisibleCapAndNothingBehindIt)
 {
   DepthScanSimulation scan;

@@ -85,6 +85,7 @@ resultOf (Compute compute)
   if (compute (result, error))
   {
     EXPECT_TRUE (error.empty ()) << error;
+    EXPECT_GT (result.size (), 0) << "success with nothing computed";
     return result;
   }
   EXPECT_FALSE (error.empty ());

@@ -118,9 +118,10 @@ parseSignatureOptions (int argc, char **argv, SignatureOptions &options, std::st
   // The variant decides the defaults of the other settings: the paper's method has its own angle
   // and range, and neither local bins, classes nor spectrum.
   std::string variant;
+  const bool variant_given = pcl::console::find_argument (argc, argv, "-variant") >= 0;
   if (!parseOption (argc, argv, "-variant", variant, error))
     return false;
-  if (method == "paper" && !variant.empty () && variant != "paper")
+  if (method == "paper" && variant_given && variant != "paper")
     return refuse ("-variant", "paper with -method paper (or use -method gdm)");
   SignatureParameters &signature = options.signature;
   signature = method == "paper" || variant == "paper" ? paperSignatureParameters () : SignatureParameters ();
@@ -128,20 +129,20 @@ parseSignatureOptions (int argc, char **argv, SignatureOptions &options, std::st
   for (const SignatureParameterField &field : signatureParameterFields ())
   {
     const std::string option = "-" + std::string (field.name);
+    if (pcl::console::find_argument (argc, argv, option.c_str ()) < 0)
+      continue;
     std::string text;
     if (!parseOption (argc, argv, option.c_str (), text, error))
       return false;
-    if (text.empty ())
-      continue;
-    if (spectral && field.gdm_only)
-    {
-      error = "option " + option + " shapes the GDM signature only; give it with -method gdm or paper";
-      return false;
-    }
     const std::string expected = field.assign (text, signature);
     if (!expected.empty ())
     {
       error = "option " + option + " got '" + text + "' but needs " + expected + "; see -h";
+      return false;
+    }
+    if (spectral && field.gdm_only)
+    {
+      error = "option " + option + " shapes the GDM signature only; give it with -method gdm or paper";
       return false;
     }
     reference_points_given |= option == "-n";

@@ -24,10 +24,11 @@ namespace isomatch
   * the cloud gets them estimated.
   *
   * The noise is that of a structured-light or stereo sensor, which measures disparity, the
-  * inverse of depth: Gaussian noise of standard deviation σ(z) = s · D · (z / z₀)² and a
-  * quantisation of 1 / z in steps that make the depth step q · D · (z / z₀)², where D is the
-  * mesh's bounding-box diagonal and z₀ = getCameraDistance () × R the depth of c. Both
-  * fractions are of the shape's size, so the same settings degrade every shape alike.
+  * inverse of depth: Gaussian noise added to 1 / z, so that the depth's standard deviation is,
+  * to first order, σ(z) = s · D · (z / z₀)², and a quantisation of 1 / z in steps that make the
+  * depth step q · D · (z / z₀)², where D is the mesh's bounding-box diagonal and
+  * z₀ = getCameraDistance () × R the depth of c. Both fractions are of the shape's size, so the
+  * same settings degrade every shape alike.
   *
   * Viewpoints are drawn uniformly on the sphere from getSeed (), unless given with
   * setViewDirections (); the same settings give the same cloud.
@@ -43,7 +44,8 @@ public:
   }
 
   /** \brief Set the image size in pixels.
-    * \param[in] width, height at least 1 each (default 640 × 480, VGA as consumer depth cameras)
+    * \param[in] width, height at least 1 each, at most 4096 × 4096 pixels (default 640 × 480, VGA
+    * as consumer depth cameras)
     */
   void
   setImageSize (int width, int height)
@@ -100,7 +102,7 @@ public:
   }
 
   /** \brief Set the number of views merged into the scan, at seeded viewpoints.
-    * \param[in] views at least 1 (default 1)
+    * \param[in] views at least 1, and views × pixels at most 100 million (default 1)
     */
   void
   setNumberOfViews (int views)

@@ -60,9 +60,11 @@ constexpr float kPaperMaxNormalAngle = static_cast<float> (M_PI / 3.0);
 
 /** \brief The default largest angle between the unsigned surfel normals of an eSIG edge: 30°,
   * stricter than the paper's kPaperMaxNormalAngle. On TOSCA-76 it cuts more of the edges that
-  * join touching parts of a shape (docs/PARAMETER_STUDY.md). Every class and app shares it.
+  * join touching parts of a shape (docs/PARAMETER_STUDY.md). Every class and app shares it. (It
+  * replaces kDefaultMaxNormalAngle, which was 60°: the new name makes old uses fail to compile
+  * rather than change their graph.)
   */
-constexpr float kDefaultMaxNormalAngle = static_cast<float> (30.0 * M_PI / 180.0);
+constexpr float kSignatureMaxNormalAngle = static_cast<float> (30.0 * M_PI / 180.0);
 
 /** \brief The default fence factor of the edge-length outlier test: Tukey's 1.5. */
 constexpr float kDefaultFenceFactor = 1.5f;
@@ -151,7 +153,8 @@ public:
   }
 
   /** \brief Set the largest unsigned angle between the normals of two joined points.
-      * \param[in] radians from 0; π/2 or more disables the test (default kDefaultMaxNormalAngle, 30°)
+      * \param[in] radians from 0; π/2 or more disables the test (default kSignatureMaxNormalAngle, 30°;
+      * SignatureParameters::validate () asks for (0, π])
       */
   void
   setMaxNormalAngle (float radians)
@@ -243,7 +246,7 @@ private:
   std::vector<UniformGrid::Index> point_of_vertex_;
   std::vector<GeodesicGraph::Index> vertex_of_point_;
   int k_ = kDefaultESIGNeighbours;
-  float max_normal_angle_ = kDefaultMaxNormalAngle;
+  float max_normal_angle_ = kSignatureMaxNormalAngle;
   float fence_factor_ = kDefaultFenceFactor;
   unsigned int threads_ = resolveThreadCount (0);
   std::string class_name_ = "ESIGEstimation";

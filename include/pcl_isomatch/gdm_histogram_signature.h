@@ -104,7 +104,7 @@ public:
   }
 
   /** \brief Set the largest unsigned angle between the normals of two eSIG neighbours.
-      * \param[in] radians from 0; π/2 or more disables the test (default kDefaultMaxNormalAngle, 30°)
+      * \param[in] radians in (0, π]; π/2 or more disables the test (default kSignatureMaxNormalAngle, 30°)
       */
   void
   setMaxNormalAngle (float radians)

@@ -76,7 +76,7 @@ struct SignatureParameters
   /** The eSIG's spheres of influence reach the k-th nearest neighbour. */
   int k = kDefaultESIGNeighbours;
   /** The largest unsigned angle between the normals of two joined points, in radians. */
-  float max_normal_angle = kDefaultMaxNormalAngle;
+  float max_normal_angle = kSignatureMaxNormalAngle;
   /** N, the number of reference points and of histograms; at least 2. */
   int reference_points = GeodesicFPS::kDefaultReferencePoints;
   /** B, the number of bins of each histogram (the paper's 16). */
@@ -115,16 +115,17 @@ struct SignatureParameters
 
 /** \brief The columns of each signature row: B (times C centrality classes), then L local bins,
   * then S spectrum values. */
-constexpr int
+constexpr long long
 signatureColumns (const SignatureParameters &parameters)
 {
-  return parameters.bins * (parameters.centrality_classes > 1 ? parameters.centrality_classes : 1) +
+  return static_cast<long long> (parameters.bins) *
+             (parameters.centrality_classes > 1 ? parameters.centrality_classes : 1) +
          parameters.local_bins + parameters.spectrum_values;
 }
 
 /** \brief The columns of a default signature's rows, the width of GDMHistogramSignature's
   * default point type. */
-constexpr int kDefaultSignatureColumns = signatureColumns (SignatureParameters ());
+constexpr int kDefaultSignatureColumns = static_cast<int> (signatureColumns (SignatureParameters ()));
 
 /** \brief Settings of the paper's method exactly (GDM row histograms over [0, max], no local
   * bins, centrality classes or spectrum, the eSIG's kPaperMaxNormalAngle), the other fields at

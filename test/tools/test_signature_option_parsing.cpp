@@ -94,6 +94,8 @@ TEST (SignatureOptions, EveryParameterReachesTheDescription)
 TEST (SignatureOptions, RefusesBadValuesInOneLine)
 {
   const std::vector<std::vector<std::string>> refused = {{"-variant", "exact"},
+                                                         {"-variant", ""},
+                                                         {"-bins", ""},
                                                          {"-range", "median"},
                                                          {"-local_bins", "-1"},
                                                          {"-variant", "paper", "-local_bins", "4"},

@@ -44,11 +44,17 @@ GDMHistogramSignature<PointInT, PointNT, PointOutT>::computeFeature (PointCloudO
     return;
   }
   const SignatureParameters parameters = getParameters ();
+  if (const ParameterProblem problem = parameters.validate ())
+  {
+    PCL_ERROR ("[pcl::isomatch::%s::compute] the setting %s must be %s.\n", getClassName ().c_str (),
+               problem.field.c_str (), problem.requirement.c_str ());
+    return;
+  }
   if (signatureColumns (parameters) != PointOutT::descriptorSize ())
   {
-    PCL_ERROR ("[pcl::isomatch::%s::compute] the settings give rows of %d values (%d bins, %d centrality classes, "
+    PCL_ERROR ("[pcl::isomatch::%s::compute] the settings give rows of %lld values (%d bins, %d centrality classes, "
                "%d local bins, %d spectrum values), but the output point type holds %d; use "
-               "GDMHistogram<%d> or settings whose rows fit it.\n",
+               "GDMHistogram<%lld> or settings whose rows fit it.\n",
                getClassName ().c_str (), signatureColumns (parameters), parameters.bins, parameters.centrality_classes,
                parameters.local_bins, parameters.spectrum_values, PointOutT::descriptorSize (),
                signatureColumns (parameters));

@@ -147,8 +147,6 @@ parseSignatureOptions (int argc, char **argv, SignatureOptions &options, std::st
     }
     reference_points_given |= option == "-n";
   }
-  if (const ParameterProblem problem = signature.validate ())
-    return refuse ("-" + problem.field, problem.requirement);
 
   surface.seed = signature.seed;
   surface.threads = signature.threads;
@@ -160,6 +158,11 @@ parseSignatureOptions (int argc, char **argv, SignatureOptions &options, std::st
   options.spectral.reference.sampling = SamplingMethod::FARTHEST_POINT;
   if (!reference_points_given)
     options.spectral.reference.reference_points = SpectralSignatureParameters ().reference.reference_points;
+  // A spectral method uses the graph and reference point settings alone, so the GDM rows' rules
+  // (e.g. no more spectrum values than -n) do not apply to it.
+  const SignatureParameters &checked = spectral ? spectralReferenceParameters (options.spectral) : signature;
+  if (const ParameterProblem problem = checked.validate ())
+    return refuse ("-" + problem.field, problem.requirement);
   return true;
 }
 

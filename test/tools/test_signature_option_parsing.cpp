@@ -141,6 +141,16 @@ TEST (SignatureOptions, ParsedOptionsDefaultToTheSpectralMethodWithItsOwnReferen
   // The retrieval app has no -method: there -bins shapes its GDM methods.
   EXPECT_TRUE (parseSignatureOptions (3, const_cast<char **> (bins_with_spectral), refused, error)) << error;
 
+  // A spectral signature of few reference points is not held to the GDM rows' spectrum rule.
+  const char *few[] = {"app", "-n", "8"};
+  SignatureOptions spectral;
+  ASSERT_TRUE (parseSignatureOptions (3, const_cast<char **> (few), spectral, error, MethodOption::ACCEPTED)) << error;
+  EXPECT_EQ (spectral.spectral.reference.reference_points, 8);
+  const char *few_gdm[] = {"app", "-method", "gdm", "-n", "8"};
+  SignatureOptions gdm;
+  EXPECT_FALSE (parseSignatureOptions (5, const_cast<char **> (few_gdm), gdm, error, MethodOption::ACCEPTED));
+  EXPECT_NE (error.find ("-spectrum"), std::string::npos) << error;
+
   const char *unknown[] = {"app", "-method", "dna"};
   EXPECT_FALSE (parseSignatureOptions (3, const_cast<char **> (unknown), refused, error, MethodOption::ACCEPTED));
   EXPECT_EQ (error, "option -method must be spectral, spectral_size, gdm or paper; see -h");

@@ -50,6 +50,7 @@ add_library(pcl_isomatch
   src/laplace_beltrami_spectrum.cpp
   src/laplacian_eigenpairs.cpp
   src/linear_assignment.cpp
+  src/unbalanced_assignment.cpp
   src/mesh_io.cpp
   src/mesh_laplacian.cpp
   src/pcd_reading.cpp

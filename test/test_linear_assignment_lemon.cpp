@@ -1,6 +1,8 @@
-// The assignment solver against LEMON's network simplex, the oracle for matrices too large for
-// brute force. Built only when LEMON is installed (test/CMakeLists.txt).
+// The assignment solvers (square and unbalanced) against LEMON's network simplex, the oracle for
+// matrices too large for brute force. Built only when LEMON is installed (test/CMakeLists.txt).
 #include "assignment_test_costs.h"
+
+#include <pcl_isomatch/unbalanced_assignment.h>
 
 #include <gtest/gtest.h>
 
@@ -52,6 +54,61 @@ lemonAssignment (const RowMajorMatrixXf &cost)
   return row_to_column;
 }
 
+/** The optimal total of the unbalanced problem by network simplex: every row sends one unit, to
+  * a column or to a node Z (left out, cost \a row_cost); every column receives one, from a row
+  * or from Z (left out, cost \a column_cost); Z supplies C − R so that both counts balance. */
+template <typename Cost>
+Cost
+lemonUnbalancedTotal (const RowMajorMatrixXf &cost, Cost row_cost, Cost column_cost)
+{
+  const int rows = static_cast<int> (cost.rows ()), columns = static_cast<int> (cost.cols ());
+  lemon::SmartDigraph graph;
+  std::vector<lemon::SmartDigraph::Node> row_nodes, column_nodes;
+  for (int i = 0; i < rows; ++i)
+    row_nodes.push_back (graph.addNode ());
+  for (int j = 0; j < columns; ++j)
+    column_nodes.push_back (graph.addNode ());
+  const lemon::SmartDigraph::Node left_out = graph.addNode ();
+  lemon::SmartDigraph::ArcMap<Cost> arc_cost (graph);
+  lemon::SmartDigraph::NodeMap<int> supply (graph);
+  supply[left_out] = columns - rows;
+  for (int i = 0; i < rows; ++i)
+  {
+    supply[row_nodes[i]] = 1;
+    arc_cost[graph.addArc (row_nodes[i], left_out)] = row_cost;
+    for (int j = 0; j < columns; ++j)
+      arc_cost[graph.addArc (row_nodes[i], column_nodes[j])] = static_cast<Cost> (cost (i, j));
+  }
+  for (int j = 0; j < columns; ++j)
+  {
+    supply[column_nodes[j]] = -1;
+    arc_cost[graph.addArc (left_out, column_nodes[j])] = column_cost;
+  }
+  lemon::NetworkSimplex<lemon::SmartDigraph, int, Cost> simplex (graph);
+  simplex.costMap (arc_cost).supplyMap (supply);
+  EXPECT_EQ (simplex.run (), simplex.OPTIMAL);
+  return simplex.totalCost ();
+}
+
+RowMajorMatrixXf
+integerRectangle (int rows, int columns, std::mt19937 &rng)
+{
+  RowMajorMatrixXf cost (rows, columns);
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < columns; ++j)
+      cost (i, j) = integerUpTo1000 (rng);
+  return cost;
+}
+
+double
+solveUnbalanced (const RowMajorMatrixXf &cost, const pcl::isomatch::UnmatchedCosts &unmatched)
+{
+  std::vector<int> assignment;
+  double total = -1.;
+  std::string error;
+  EXPECT_TRUE (pcl::isomatch::solveUnbalancedAssignment (cost, unmatched, assignment, total, error)) << error;
+  return total;
+}
 } // namespace
 
 TEST (LinearAssignment, EqualsNetworkSimplexOnLargeFloatCosts)
@@ -187,4 +244,54 @@ TEST (LinearAssignment, ReusesItsWorkspaceAcrossSizesAndThreads)
   for (const auto &thread_totals : totals)
     for (std::size_t k = 0; k < thread_totals.size (); ++k)
       EXPECT_EQ (thread_totals[k], expected[k % expected.size ()]);
+}
+
+TEST (UnbalancedAssignment, EqualsNetworkSimplexWithFiniteUnmatchedCosts)
+{
+  // Integer costs and unmatched costs: the totals must be equal. Unmatched costs from below the
+  // typical pair to above every pair, so that anything from no pair to every pair is optimal.
+  std::mt19937 rng (404);
+  for (const auto &[rows, columns] : {std::pair{60, 200}, std::pair{200, 60}, std::pair{150, 256}})
+    for (const int row_cost : {0, 40, 300, 1001})
+      for (const int column_cost : {0, 120})
+      {
+        const RowMajorMatrixXf cost = integerRectangle (rows, columns, rng);
+        const pcl::isomatch::UnmatchedCosts unmatched{static_cast<float> (row_cost), static_cast<float> (column_cost)};
+        EXPECT_EQ (solveUnbalanced (cost, unmatched),
+                   static_cast<double> (lemonUnbalancedTotal<long long> (cost, row_cost, column_cost)))
+            << rows << "×" << columns << ", unmatched row " << row_cost << ", column " << column_cost;
+      }
+}
+
+TEST (UnbalancedAssignment, EqualsNetworkSimplexWhenAsManyPairsAsPossibleAreMatched)
+{
+  // A leftover dearer than any matching makes the network simplex match min (R, C) pairs; the
+  // leftovers the sizes force are then subtracted, as the solver does not charge them.
+  std::mt19937 rng (405);
+  constexpr long long forbidding = 1000LL * 256 * 2 + 1;
+  for (const auto &[rows, columns] : {std::pair{70, 256}, std::pair{256, 70}, std::pair{1, 90}})
+  {
+    const RowMajorMatrixXf cost = integerRectangle (rows, columns, rng);
+    const long long forced = forbidding * std::abs (columns - rows);
+    EXPECT_EQ (solveUnbalanced (cost, pcl::isomatch::UnmatchedCosts ()),
+               static_cast<double> (lemonUnbalancedTotal<long long> (cost, forbidding, forbidding) - forced))
+        << rows << "×" << columns;
+  }
+}
+
+TEST (UnbalancedAssignment, EqualsNetworkSimplexOnChiSquareCostsOfViewAndModel)
+{
+  // A view's fewer rows against a model's: χ² costs, rows left out at a typical pair's cost.
+  std::mt19937 rng (406);
+  for (int m = 0; m < 6; ++m)
+  {
+    const RowMajorMatrixXf view = ellipsoidSignature (90, 1.f, 0.6f, rng);
+    const RowMajorMatrixXf model = ellipsoidSignature (256, 1.f, m % 2 == 0 ? 0.6f : 0.3f, rng);
+    const RowMajorMatrixXf cost = pcl::isomatch::chiSquareCostMatrix (view, model);
+    const float row_cost = m < 3 ? 0.05f : std::numeric_limits<float>::infinity ();
+    // With every row matched (m ≥ 3) a row left out is only dearer, so 10⁶ stands for ∞.
+    const double best = lemonUnbalancedTotal<double> (cost, m < 3 ? row_cost : 1e6, 0.);
+    const double total = solveUnbalanced (cost, pcl::isomatch::UnmatchedCosts{row_cost, 0.f});
+    EXPECT_NEAR (total, best, 1e-9 * (1. + best)) << "matrix " << m;
+  }
 }

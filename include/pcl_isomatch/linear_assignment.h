@@ -22,7 +22,8 @@ namespace isomatch
   * (two rows 10⁻¹⁸ apart in a matrix of costs near 1 may come out swapped).
   * The inner loops are vectorised for the widest instruction set the processor runs (AVX-512,
   * AVX2 or the baseline), with the same result on each. O(N³) in the worst case; the working
-  * memory is reused between calls on the same thread.
+  * memory is reused between calls on the same thread. Rectangular matrices, and leaving rows or
+  * columns unmatched at a cost: solveUnbalancedAssignment.
   * \param[in] cost an N × N matrix of finite costs, N ≥ 1
   * \param[out] row_to_column row i is assigned to column row_to_column[i] (a permutation)
   * \param[out] total_cost Σ_i cost (i, row_to_column[i]), summed in double

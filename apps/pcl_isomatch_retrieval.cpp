@@ -1,5 +1,6 @@
 // pcl_isomatch_retrieval: a collection → per method descriptors (cached), the all-against-all
-// dissimilarity matrix (CSV and image), Table 1's measures, per-class scores and the PR plot.
+// dissimilarity matrix (CSV and image), Table 1's measures, per-class scores and the PR plot; or,
+// with -queries, every query ranked against the collection as a gallery.
 #include "command_line.h"
 #include "signature_option_parsing.h"
 
@@ -86,7 +87,10 @@ printHelp (const char *program)
   print_value ("%s", kDefaultMethods);
   print_info ("; spectral_size where all shapes share a unit of length, fps the paper's\n");
   print_info ("                    method with its surface-histogram rows)\n");
-  print_info ("    -labels X     = a CSV of name,class lines instead of the file names' classes\n");
+  print_info ("    -queries X    = a folder of query shapes (e.g. depth scans), each ranked against the\n");
+  print_info ("                    shapes of COLLECTION_DIR only; the relevant shapes of a query are the\n");
+  print_info ("                    collection's members of its class. The matrices are queries × collection.\n");
+  print_info ("    -labels X     = a CSV of name,class lines instead of the file names' classes (queries too)\n");
   print_info ("    -cache X      = the descriptor cache folder, shareable between runs (default: OUT_DIR/cache)\n");
   pcl::isomatch::printSignatureOptionsHelp ();
 }
@@ -134,7 +138,7 @@ main (int argc, char **argv)
     return 0;
   }
   std::vector<std::string> valued_options = pcl::isomatch::signatureOptionNames ();
-  valued_options.insert (valued_options.end (), {"-methods", "-labels", "-cache"});
+  valued_options.insert (valued_options.end (), {"-methods", "-labels", "-cache", "-queries"});
   std::vector<std::string> files;
   std::string error;
   if (!pcl::isomatch::positionalArguments (argc, argv, valued_options, files, error) || files.size () != 2)
@@ -144,11 +148,12 @@ main (int argc, char **argv)
   }
   const std::string collection_dir = files[0], out_dir = files[1];
   pcl::isomatch::SignatureOptions options;
-  std::string methods_list = kDefaultMethods, labels_file;
+  std::string methods_list = kDefaultMethods, labels_file, queries_dir;
   std::string cache_dir = (std::filesystem::path (out_dir) / "cache").string ();
   if (!pcl::isomatch::parseSignatureOptions (argc, argv, options, error) ||
       !pcl::isomatch::parseOption (argc, argv, "-methods", methods_list, error) ||
       !pcl::isomatch::parseOption (argc, argv, "-labels", labels_file, error) ||
+      !pcl::isomatch::parseOption (argc, argv, "-queries", queries_dir, error) ||
       !pcl::isomatch::parseOption (argc, argv, "-cache", cache_dir, error))
   {
     print_error ("%s\n", error.c_str ());
@@ -171,12 +176,16 @@ main (int argc, char **argv)
     return 1;
   }
 
-  std::vector<pcl::isomatch::CollectionEntry> entries;
-  if (!pcl::isomatch::listCollection (collection_dir, labels_file, entries, error))
+  // The gallery's shapes first, then the queries': described together, split for matching.
+  std::vector<pcl::isomatch::CollectionEntry> entries, queries;
+  if (!pcl::isomatch::listCollection (collection_dir, labels_file, entries, error) ||
+      (!queries_dir.empty () && !pcl::isomatch::listCollection (queries_dir, labels_file, queries, error)))
   {
     print_error ("%s\n", error.c_str ());
     return 1;
   }
+  const std::size_t gallery_size = entries.size ();
+  entries.insert (entries.end (), queries.begin (), queries.end ());
   std::error_code ec;
   std::filesystem::create_directories (out_dir, ec);
   if (!std::filesystem::is_directory (out_dir, ec))
@@ -191,6 +200,14 @@ main (int argc, char **argv)
   print_value ("%zu", entries.size ());
   print_info (" shapes in ");
   print_value ("%s", collection_dir.c_str ());
+  if (!queries.empty ())
+  {
+    print_info (" (");
+    print_value ("%zu", queries.size ());
+    print_info (" of them queries from ");
+    print_value ("%s", queries_dir.c_str ());
+    print_info (")");
+  }
   print_info ("; %s\n", pcl::isomatch::describeSignatureOptions (options).c_str ());
   // Some methods use their own N (memoli05: 128 points, hamza03 and g2: 1024): each says its own.
   for (const auto &method : methods)
@@ -227,6 +244,15 @@ main (int argc, char **argv)
     names.push_back (entry.name);
     labels.push_back (entry.label);
   }
+  const auto galleryPart = [gallery_size] (const auto &all) {
+    return std::decay_t<decltype (all)> (all.begin (), all.begin () + static_cast<std::ptrdiff_t> (gallery_size));
+  };
+  const auto queryPart = [gallery_size] (const auto &all) {
+    return std::decay_t<decltype (all)> (all.begin () + static_cast<std::ptrdiff_t> (gallery_size), all.end ());
+  };
+  const std::vector<std::string> gallery_names = galleryPart (names), gallery_labels = galleryPart (labels);
+  const std::vector<std::string> query_names = queryPart (names), query_labels = queryPart (labels);
+  const int image_cell = std::max (1, 600 / static_cast<int> (std::max (gallery_size, queries.size ())));
   std::vector<pcl::isomatch::MethodScores> table;
   for (std::size_t m = 0; m < methods.size (); ++m)
   {
@@ -235,7 +261,13 @@ main (int argc, char **argv)
     TicToc matching;
     matching.tic ();
     Eigen::MatrixXd dissimilarity;
-    if (!methods[m]->dissimilarityMatrix (described.descriptors[m], options.signature.threads, dissimilarity, error))
+    const auto &descriptors = described.descriptors[m];
+    const bool matched =
+        queries.empty ()
+            ? methods[m]->dissimilarityMatrix (descriptors, options.signature.threads, dissimilarity, error)
+            : methods[m]->queryDissimilarityMatrix (queryPart (descriptors), galleryPart (descriptors),
+                                                    options.signature.threads, dissimilarity, error);
+    if (!matched)
     {
       print_error ("%s\n", error.c_str ());
       return 1;
@@ -243,11 +275,18 @@ main (int argc, char **argv)
     const double matrix_seconds = matching.toc () / 1000.0;
     pcl::isomatch::MethodScores row{
         methods[m]->getName (), methods[m]->getTitle (), {}, described.describe_seconds[m], matrix_seconds};
-    if (!pcl::isomatch::evaluateRetrieval (dissimilarity, labels, row.scores, error) ||
-        !pcl::isomatch::saveDissimilarityMatrix (out ("dissimilarity_" + row.name + ".csv"), dissimilarity, names,
-                                                 error) ||
-        !pcl::isomatch::saveDissimilarityImage (out ("dissimilarity_" + row.name + ".png"), dissimilarity, labels,
-                                                std::max (1, 600 / static_cast<int> (entries.size ())), error))
+    const std::string csv = out ("dissimilarity_" + row.name + ".csv"),
+                      png = out ("dissimilarity_" + row.name + ".png");
+    const bool reported =
+        queries.empty ()
+            ? pcl::isomatch::evaluateRetrieval (dissimilarity, labels, row.scores, error) &&
+                  pcl::isomatch::saveDissimilarityMatrix (csv, dissimilarity, names, error) &&
+                  pcl::isomatch::saveDissimilarityImage (png, dissimilarity, labels, image_cell, error)
+            : pcl::isomatch::evaluateQueries (dissimilarity, query_labels, gallery_labels, row.scores, error) &&
+                  pcl::isomatch::saveDissimilarityMatrix (csv, dissimilarity, query_names, gallery_names, error) &&
+                  pcl::isomatch::saveDissimilarityImage (png, dissimilarity, query_labels, gallery_labels, image_cell,
+                                                         error);
+    if (!reported)
     {
       print_error ("%s\n", error.c_str ());
       return 1;

@@ -4,6 +4,8 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <numeric>
 
 namespace pcl
 {
@@ -25,12 +27,12 @@ struct QueryScores
 };
 
 QueryScores
-scoreQuery (const std::vector<int> &ranking, const std::vector<std::string> &labels, int query)
+scoreQuery (const std::vector<int> &ranking, const std::vector<std::string> &ranked_labels, const std::string &label)
 {
   // ranks[k] = 1-based rank of the (k+1)-th relevant shape.
   std::vector<int> ranks;
   for (std::size_t position = 0; position < ranking.size (); ++position)
-    if (labels[ranking[position]] == labels[query])
+    if (ranked_labels[ranking[position]] == label)
       ranks.push_back (static_cast<int> (position) + 1);
 
   const int relevant = static_cast<int> (ranks.size ());
@@ -88,6 +90,87 @@ checkInput (const Eigen::MatrixXd &dissimilarity, const std::vector<std::string>
       }
   return true;
 }
+/** The measures averaged over the queries that have a relevant shape.
+  * \param[in] query_labels the class of each query
+  * \param[in] ranked_labels the class of each shape a ranking holds
+  * \param[in] rank the ranking of query q, best first
+  * \param[in] members what ClassScores::members reports for query q's class; queries whose
+  * class has no relevant shape among the ranked ones are excluded */
+bool
+scoreRankings (const std::vector<std::string> &query_labels, const std::vector<std::string> &ranked_labels,
+               const std::function<std::vector<int> (int)> &rank, const std::map<std::string, int> &members,
+               const std::map<std::string, int> &relevant, RetrievalScores &scores, std::string &error)
+{
+  RetrievalScores result;
+  result.precision.assign (recall_levels, 0.0);
+  for (int level = 0; level < recall_levels; ++level)
+    result.recall.push_back (static_cast<double> (level + 1) / recall_levels);
+
+  std::map<std::string, int> class_queries;
+  for (int query = 0; query < static_cast<int> (query_labels.size ()); ++query)
+  {
+    const std::string &label = query_labels[query];
+    const auto found = relevant.find (label);
+    if (found == relevant.end () || found->second < 1)
+    {
+      ++result.excluded_queries;
+      continue;
+    }
+    const QueryScores q = scoreQuery (rank (query), ranked_labels, label);
+    ++result.evaluated_queries;
+    result.nearest_neighbour += q.nearest_neighbour;
+    result.first_tier += q.first_tier;
+    result.second_tier += q.second_tier;
+    result.p50 += q.p50;
+    result.p100 += q.p100;
+    for (int level = 0; level < recall_levels; ++level)
+      result.precision[level] += q.precision[level];
+
+    ClassScores &c = result.per_class[label];
+    c.members = members.at (label);
+    c.nearest_neighbour += q.nearest_neighbour;
+    c.first_tier += q.first_tier;
+    c.second_tier += q.second_tier;
+    c.p50 += q.p50;
+    c.p100 += q.p100;
+    ++class_queries[label];
+  }
+  if (result.evaluated_queries == 0)
+  {
+    error = "no query has a relevant shape (another of its class); check the labels (class = file name without "
+            "trailing digits)";
+    return false;
+  }
+
+  const double n = result.evaluated_queries;
+  result.nearest_neighbour /= n;
+  result.first_tier /= n;
+  result.second_tier /= n;
+  result.p50 /= n;
+  result.p100 /= n;
+  for (double &p : result.precision)
+    p /= n;
+  for (auto &[name, c] : result.per_class)
+  {
+    const double m = class_queries[name];
+    c.nearest_neighbour /= m;
+    c.first_tier /= m;
+    c.second_tier /= m;
+    c.p50 /= m;
+    c.p100 /= m;
+  }
+  scores = std::move (result);
+  return true;
+}
+
+std::map<std::string, int>
+countLabels (const std::vector<std::string> &labels)
+{
+  std::map<std::string, int> count;
+  for (const auto &label : labels)
+    ++count[label];
+  return count;
+}
 } // namespace
 
 std::string
@@ -119,70 +202,49 @@ evaluateRetrieval (const Eigen::MatrixXd &dissimilarity, const std::vector<std::
 {
   if (!checkInput (dissimilarity, labels, error))
     return false;
+  const std::map<std::string, int> class_size = countLabels (labels);
+  std::map<std::string, int> others = class_size;
+  for (auto &[label, count] : others)
+    --count; // the query itself is not ranked
+  return scoreRankings (
+      labels, labels, [&dissimilarity] (int query) { return rankByDissimilarity (dissimilarity, query); }, class_size,
+      others, scores, error);
+}
 
-  std::map<std::string, int> class_size;
-  for (const auto &label : labels)
-    ++class_size[label];
+std::vector<int>
+rankGallery (const Eigen::MatrixXd &dissimilarity, int query)
+{
+  std::vector<int> gallery (static_cast<std::size_t> (dissimilarity.cols ()));
+  std::iota (gallery.begin (), gallery.end (), 0);
+  std::stable_sort (gallery.begin (), gallery.end (),
+                    [&] (int a, int b) { return dissimilarity (query, a) < dissimilarity (query, b); });
+  return gallery;
+}
 
-  RetrievalScores result;
-  result.precision.assign (recall_levels, 0.0);
-  for (int level = 0; level < recall_levels; ++level)
-    result.recall.push_back (static_cast<double> (level + 1) / recall_levels);
-
-  std::map<std::string, int> class_queries;
-  for (int query = 0; query < static_cast<int> (labels.size ()); ++query)
+bool
+evaluateQueries (const Eigen::MatrixXd &dissimilarity, const std::vector<std::string> &query_labels,
+                 const std::vector<std::string> &gallery_labels, RetrievalScores &scores, std::string &error)
+{
+  if (static_cast<std::size_t> (dissimilarity.rows ()) != query_labels.size () ||
+      static_cast<std::size_t> (dissimilarity.cols ()) != gallery_labels.size ())
   {
-    const int members = class_size[labels[query]];
-    if (members < 2)
-    {
-      ++result.excluded_queries;
-      continue;
-    }
-    const QueryScores q = scoreQuery (rankByDissimilarity (dissimilarity, query), labels, query);
-    ++result.evaluated_queries;
-    result.nearest_neighbour += q.nearest_neighbour;
-    result.first_tier += q.first_tier;
-    result.second_tier += q.second_tier;
-    result.p50 += q.p50;
-    result.p100 += q.p100;
-    for (int level = 0; level < recall_levels; ++level)
-      result.precision[level] += q.precision[level];
-
-    ClassScores &c = result.per_class[labels[query]];
-    c.members = members;
-    c.nearest_neighbour += q.nearest_neighbour;
-    c.first_tier += q.first_tier;
-    c.second_tier += q.second_tier;
-    c.p50 += q.p50;
-    c.p100 += q.p100;
-    ++class_queries[labels[query]];
-  }
-  if (result.evaluated_queries == 0)
-  {
-    error = "no class has two or more members, so no query has a relevant shape; check the "
-            "labels (class = file name without trailing digits)";
+    error = "dissimilarity matrix is " + std::to_string (dissimilarity.rows ()) + "x" +
+            std::to_string (dissimilarity.cols ()) + " but there are " + std::to_string (query_labels.size ()) +
+            " queries and " + std::to_string (gallery_labels.size ()) + " gallery shapes; give one row per query " +
+            "and one column per gallery shape";
     return false;
   }
-
-  const double n = result.evaluated_queries;
-  result.nearest_neighbour /= n;
-  result.first_tier /= n;
-  result.second_tier /= n;
-  result.p50 /= n;
-  result.p100 /= n;
-  for (double &p : result.precision)
-    p /= n;
-  for (auto &[name, c] : result.per_class)
+  if (!dissimilarity.allFinite ())
   {
-    const double m = class_queries[name];
-    c.nearest_neighbour /= m;
-    c.first_tier /= m;
-    c.second_tier /= m;
-    c.p50 /= m;
-    c.p100 /= m;
+    Eigen::Index i = 0, j = 0;
+    (!dissimilarity.array ().isFinite ()).cast<int> ().maxCoeff (&i, &j);
+    error = "dissimilarity (" + std::to_string (i) + ", " + std::to_string (j) + ") is not finite; recompute that pair";
+    return false;
   }
-  scores = std::move (result);
-  return true;
+  const std::map<std::string, int> gallery_members = countLabels (gallery_labels);
+  return scoreRankings (
+      query_labels, gallery_labels, [&dissimilarity] (int query) { return rankGallery (dissimilarity, query); },
+      gallery_members, gallery_members, scores, error);
 }
 } // namespace isomatch
 } // namespace pcl

@@ -71,17 +71,30 @@ descriptorRows (const std::vector<ShapeDescriptor> &descriptors)
   return rows;
 }
 
+namespace
+{
+/** An error naming \a method when \a descriptors' rows differ in size from \a first's. */
+bool
+sameSizes (const std::vector<ShapeDescriptor> &descriptors, const RowMajorMatrixXf &first, const std::string &method,
+           std::string &error)
+{
+  for (const auto &d : descriptors)
+    if (d.rows.size () != first.size ())
+    {
+      error = method + " descriptors differ in size; delete the cache folder and run again";
+      return false;
+    }
+  return true;
+}
+} // namespace
+
 bool
 DescriptorDistanceMethod::dissimilarityMatrix (const std::vector<ShapeDescriptor> &descriptors, int threads,
                                                Eigen::MatrixXd &dissimilarity, std::string &error) const
 {
   const auto count = static_cast<Eigen::Index> (descriptors.size ());
-  for (const auto &d : descriptors)
-    if (d.rows.size () != descriptors.front ().rows.size ())
-    {
-      error = getName () + " descriptors differ in size; delete the cache folder and run again";
-      return false;
-    }
+  if (count > 0 && !sameSizes (descriptors, descriptors.front ().rows, getName (), error))
+    return false;
   dissimilarity = Eigen::MatrixXd::Zero (count, count);
 #pragma omp parallel for num_threads(threads > 0 ? threads : omp_get_num_procs()) schedule(dynamic, 1)
   for (Eigen::Index i = 0; i < count; ++i)
@@ -89,6 +102,25 @@ DescriptorDistanceMethod::dissimilarityMatrix (const std::vector<ShapeDescriptor
       dissimilarity (i, j) =
           distance_ (descriptors[static_cast<std::size_t> (i)].rows, descriptors[static_cast<std::size_t> (j)].rows);
   dissimilarity.triangularView<Eigen::StrictlyLower> () = dissimilarity.transpose ();
+  return true;
+}
+
+bool
+DescriptorDistanceMethod::queryDissimilarityMatrix (const std::vector<ShapeDescriptor> &queries,
+                                                    const std::vector<ShapeDescriptor> &gallery, int threads,
+                                                    Eigen::MatrixXd &dissimilarity, std::string &error) const
+{
+  if (!gallery.empty () && (!sameSizes (gallery, gallery.front ().rows, getName (), error) ||
+                            !sameSizes (queries, gallery.front ().rows, getName (), error)))
+    return false;
+  const auto query_count = static_cast<Eigen::Index> (queries.size ());
+  const auto gallery_count = static_cast<Eigen::Index> (gallery.size ());
+  dissimilarity = Eigen::MatrixXd::Zero (query_count, gallery_count);
+#pragma omp parallel for num_threads(threads > 0 ? threads : omp_get_num_procs()) schedule(dynamic, 1)
+  for (Eigen::Index i = 0; i < query_count; ++i)
+    for (Eigen::Index j = 0; j < gallery_count; ++j)
+      dissimilarity (i, j) =
+          distance_ (queries[static_cast<std::size_t> (i)].rows, gallery[static_cast<std::size_t> (j)].rows);
   return true;
 }
 } // namespace detail

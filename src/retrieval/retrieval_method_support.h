@@ -48,6 +48,10 @@ public:
   dissimilarityMatrix (const std::vector<ShapeDescriptor> &descriptors, int threads, Eigen::MatrixXd &dissimilarity,
                        std::string &error) const override;
 
+  bool
+  queryDissimilarityMatrix (const std::vector<ShapeDescriptor> &queries, const std::vector<ShapeDescriptor> &gallery,
+                            int threads, Eigen::MatrixXd &dissimilarity, std::string &error) const override;
+
 private:
   Distance distance_;
 };

@@ -104,22 +104,51 @@ public:
       return false;
     if (area_weight_ <= 0.0)
       return true;
+    if (!haveAreas (descriptors, error))
+      return false;
+    for (Eigen::Index i = 0; i < dissimilarity.rows (); ++i)
+      for (Eigen::Index j = 0; j < dissimilarity.cols (); ++j)
+        if (i != j)
+          dissimilarity (i, j) +=
+              sizeTerm (descriptors[static_cast<std::size_t> (i)], descriptors[static_cast<std::size_t> (j)]);
+    return true;
+  }
+
+  bool
+  queryDissimilarityMatrix (const std::vector<ShapeDescriptor> &queries, const std::vector<ShapeDescriptor> &gallery,
+                            int threads, Eigen::MatrixXd &dissimilarity, std::string &error) const override
+  {
+    if (!computeQueryDissimilarityMatrix (descriptorRows (queries), descriptorRows (gallery), threads, dissimilarity,
+                                          error))
+      return false;
+    if (area_weight_ <= 0.0)
+      return true;
+    if (!haveAreas (queries, error) || !haveAreas (gallery, error))
+      return false;
+    for (Eigen::Index i = 0; i < dissimilarity.rows (); ++i)
+      for (Eigen::Index j = 0; j < dissimilarity.cols (); ++j)
+        dissimilarity (i, j) += sizeTerm (queries[static_cast<std::size_t> (i)], gallery[static_cast<std::size_t> (j)]);
+    return true;
+  }
+
+private:
+  bool
+  haveAreas (const std::vector<ShapeDescriptor> &descriptors, std::string &error) const
+  {
     for (const ShapeDescriptor &d : descriptors)
       if (d.global.size () != 1 || !(d.global (0) > 0.f))
       {
         error = name_ + " descriptors lack their surface area; delete the cache folder and run again";
         return false;
       }
-    for (Eigen::Index i = 0; i < dissimilarity.rows (); ++i)
-      for (Eigen::Index j = 0; j < dissimilarity.cols (); ++j)
-        if (i != j)
-        {
-          const ShapeDescriptor &a = descriptors[static_cast<std::size_t> (i)];
-          const ShapeDescriptor &b = descriptors[static_cast<std::size_t> (j)];
-          dissimilarity (i, j) +=
-              area_weight_ * static_cast<double> (a.rows.rows ()) * logSizeDifference (a.global (0), b.global (0));
-        }
     return true;
+  }
+
+  /** The size cue: the weight per row of \a a times |ln (√A_a / √A_b)|. */
+  double
+  sizeTerm (const ShapeDescriptor &a, const ShapeDescriptor &b) const
+  {
+    return area_weight_ * static_cast<double> (a.rows.rows ()) * logSizeDifference (a.global (0), b.global (0));
   }
 
 private:

@@ -61,24 +61,41 @@ bool
 saveDissimilarityImage (const std::string &path, const Eigen::MatrixXd &dissimilarity,
                         const std::vector<std::string> &labels, int cell, std::string &error)
 {
-  const int n = static_cast<int> (dissimilarity.rows ());
-  if (n == 0 || dissimilarity.cols () != n || static_cast<int> (labels.size ()) != n || cell < 1)
+  if (dissimilarity.cols () != dissimilarity.rows ())
   {
     error = "cannot draw '" + path + "': the matrix is empty, not square or not labelled";
     return false;
   }
+  return saveDissimilarityImage (path, dissimilarity, labels, labels, cell, error);
+}
+
+bool
+saveDissimilarityImage (const std::string &path, const Eigen::MatrixXd &dissimilarity,
+                        const std::vector<std::string> &row_labels, const std::vector<std::string> &column_labels,
+                        int cell, std::string &error)
+{
+  const int rows = static_cast<int> (dissimilarity.rows ()), columns = static_cast<int> (dissimilarity.cols ());
+  if (rows == 0 || columns == 0 || static_cast<int> (row_labels.size ()) != rows ||
+      static_cast<int> (column_labels.size ()) != columns || cell < 1)
+  {
+    error = "cannot draw '" + path + "': the matrix is empty or not labelled";
+    return false;
+  }
   const double maximum = std::max (dissimilarity.maxCoeff (), 1e-300);
-  const int side = n * cell;
-  std::vector<unsigned char> rgb (static_cast<std::size_t> (side) * side * 3);
-  const auto classStartsAt = [&labels] (int i) { return i > 0 && labels[i] != labels[i - 1]; };
-  for (int y = 0; y < side; ++y)
-    for (int x = 0; x < side; ++x)
+  const int width = columns * cell, height = rows * cell;
+  std::vector<unsigned char> rgb (static_cast<std::size_t> (width) * height * 3);
+  const auto classStartsAt = [] (const std::vector<std::string> &labels, int i) {
+    return i > 0 && labels[i] != labels[i - 1];
+  };
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x)
     {
       const int i = y / cell, j = x / cell;
       const auto grey =
           static_cast<unsigned char> (255.0 * std::clamp (dissimilarity (i, j) / maximum, 0.0, 1.0) + 0.5);
-      const bool separator = (y % cell == 0 && classStartsAt (i)) || (x % cell == 0 && classStartsAt (j));
-      unsigned char *pixel = &rgb[(static_cast<std::size_t> (y) * side + x) * 3];
+      const bool separator =
+          (y % cell == 0 && classStartsAt (row_labels, i)) || (x % cell == 0 && classStartsAt (column_labels, j));
+      unsigned char *pixel = &rgb[(static_cast<std::size_t> (y) * width + x) * 3];
       pixel[0] = separator ? 220 : grey;
       pixel[1] = separator ? 30 : grey;
       pixel[2] = separator ? 30 : grey;
@@ -87,7 +104,7 @@ saveDissimilarityImage (const std::string &path, const Eigen::MatrixXd &dissimil
       path,
       [&] (const std::string &temporary) {
         // pcl::io::saveRgbPNGFile reports nothing, so success is a non-empty file.
-        pcl::io::saveRgbPNGFile (temporary, rgb.data (), side, side);
+        pcl::io::saveRgbPNGFile (temporary, rgb.data (), width, height);
         std::error_code ec;
         return std::filesystem::file_size (temporary, ec) > 0 && !ec;
       },

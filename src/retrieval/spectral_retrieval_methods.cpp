@@ -134,7 +134,27 @@ public:
   dissimilarityMatrix (const std::vector<ShapeDescriptor> &descriptors, int threads, Eigen::MatrixXd &dissimilarity,
                        std::string &error) const override
   {
-    std::vector<SpectralSignature> signatures (descriptors.size ());
+    std::vector<SpectralSignature> signatures;
+    return unpack (descriptors, signatures, error) &&
+           computeSpectralDissimilarityMatrix (signatures, weights_, threads, dissimilarity, error);
+  }
+
+  bool
+  queryDissimilarityMatrix (const std::vector<ShapeDescriptor> &queries, const std::vector<ShapeDescriptor> &gallery,
+                            int threads, Eigen::MatrixXd &dissimilarity, std::string &error) const override
+  {
+    std::vector<SpectralSignature> query_signatures, gallery_signatures;
+    return unpack (queries, query_signatures, error) && unpack (gallery, gallery_signatures, error) &&
+           computeSpectralQueryDissimilarityMatrix (query_signatures, gallery_signatures, weights_, threads,
+                                                    dissimilarity, error);
+  }
+
+private:
+  bool
+  unpack (const std::vector<ShapeDescriptor> &descriptors, std::vector<SpectralSignature> &signatures,
+          std::string &error) const
+  {
+    signatures.resize (descriptors.size ());
     for (std::size_t d = 0; d < descriptors.size (); ++d)
       if (!unpackSpectralSignature (descriptors[d].rows, signatures[d], error))
       {
@@ -142,10 +162,9 @@ public:
             name_ + " descriptor " + std::to_string (d) + " is " + error + "; delete the cache folder and run again";
         return false;
       }
-    return computeSpectralDissimilarityMatrix (signatures, weights_, threads, dissimilarity, error);
+    return true;
   }
 
-private:
   std::string name_, title_;
   SpectralSignatureParameters parameters_;
   SpectralMatchingWeights weights_;

@@ -66,6 +66,18 @@ check "sample writes 2000 points" grep -aq "^POINTS 2000" "$scratch/tube0_cloud.
 check "scan writes an x y z cloud" grep -aq "^FIELDS x y z$" "$scratch/tube0_scan.pcd"
 "$apps/pcl_isomatch_signature" "$scratch/tube0_scan.pcd" "$scratch/tube0_scan_signature.pcd" -n 32 > /dev/null 2>&1
 check "a scan has a signature" test -s "$scratch/tube0_scan_signature.pcd"
+# Scans as queries against the collection: queries × collection matrices, the gallery from the cache.
+mkdir -p "$scratch/scans"
+"$apps/pcl_isomatch_scan" "$shape" "$scratch/scans/tube0.pcd" -seed 5 > /dev/null 2>&1
+"$apps/pcl_isomatch_scan" "$scratch/collection/figure1.ply" "$scratch/scans/figure1.pcd" -seed 6 > /dev/null 2>&1
+"$apps/pcl_isomatch_retrieval" "$scratch/collection" "$scratch/retrieval_scans" -queries "$scratch/scans" \
+  -methods fps,d2 -cache "$scratch/retrieval/cache" "${small[@]}" > "$scratch/scans.txt" 2>&1
+check "retrieval -queries runs" test $? -eq 0
+check "retrieval -queries describes only the queries" grep -q "Descriptors: 4 computed, 24 from the cache" "$scratch/scans.txt"
+check "retrieval -queries: a row per query" test "$(wc -l < "$scratch/retrieval_scans/dissimilarity_fps.csv")" -eq 3
+check "retrieval -queries: a column per collection shape" \
+  test "$(head -1 "$scratch/retrieval_scans/dissimilarity_fps.csv" | tr ',' '\n' | wc -l)" -eq 13
+check "retrieval -queries: metrics" test "$(wc -l < "$scratch/retrieval_scans/metrics.csv")" -eq 3
 
 check_refused "signature of a missing file" "$scratch/x.pcd" "$apps/pcl_isomatch_signature" "$scratch/none.ply" "$scratch/x.pcd"
 check_refused "signature into a missing folder" "$scratch/no/x.pcd" "$apps/pcl_isomatch_signature" "$shape" "$scratch/no/x.pcd" "${small[@]}"
@@ -74,6 +86,7 @@ check_refused "unknown option" "$scratch/x.pcd" "$apps/pcl_isomatch_signature" "
 check_refused "match of a text file" "$scratch/none" "$apps/pcl_isomatch_match" "$scratch/match.txt" "$shape"
 check_refused "match of different N" "$scratch/none" "$apps/pcl_isomatch_match" "$scratch/tube0.pcd" "$shape" -samples 3000 -n 16
 check_refused "retrieval of a missing folder" "$scratch/r2" "$apps/pcl_isomatch_retrieval" "$scratch/none" "$scratch/r2"
+check_refused "retrieval with a missing query folder" "$scratch/r7" "$apps/pcl_isomatch_retrieval" "$scratch/collection" "$scratch/r7" -queries "$scratch/none"
 check_refused "retrieval with an unknown method" "$scratch/r3" "$apps/pcl_isomatch_retrieval" "$scratch/collection" "$scratch/r3" -methods blossom
 check_refused "sample of a missing file" "$scratch/c.pcd" "$apps/pcl_isomatch_sample" "$scratch/none.off" "$scratch/c.pcd"
 check_refused "scan of a missing file" "$scratch/c.pcd" "$apps/pcl_isomatch_scan" "$scratch/none.off" "$scratch/c.pcd"

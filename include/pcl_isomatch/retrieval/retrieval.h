@@ -29,10 +29,21 @@ classFromFileName (const std::string &path);
 std::vector<int>
 rankByDissimilarity (const Eigen::MatrixXd &dissimilarity, int query);
 
+/** \brief The gallery ordered from most to least similar to \a query.
+  *
+  * Row \a query of \a dissimilarity holds the query's dissimilarity to every gallery shape (the
+  * query is not one of them). Equal dissimilarities are ordered by increasing index.
+  * \param[in] dissimilarity a queries × gallery matrix
+  * \param[in] query a row index
+  * \return every gallery index, best match first
+  */
+std::vector<int>
+rankGallery (const Eigen::MatrixXd &dissimilarity, int query);
+
 /** \brief Retrieval measures averaged over the queries of one class. */
 struct ClassScores
 {
-  int members = 0; ///< shapes carrying this class label
+  int members = 0; ///< shapes carrying this class label (in the gallery, for evaluateQueries)
   double nearest_neighbour = 0.0;
   double first_tier = 0.0;
   double second_tier = 0.0;
@@ -87,5 +98,21 @@ struct RetrievalScores
 bool
 evaluateRetrieval (const Eigen::MatrixXd &dissimilarity, const std::vector<std::string> &labels,
                    RetrievalScores &scores, std::string &error);
+
+/** \brief Evaluate queries ranked against a separate gallery, e.g. depth views against full
+  * models: the measures of RetrievalScores, where each query ranks every gallery shape
+  * (rankGallery) and its relevant shapes are the gallery's members of its class. A query whose
+  * class the gallery lacks is excluded (excluded_queries).
+  * \param[in] dissimilarity queries × gallery, finite values only
+  * \param[in] query_labels the class of each query
+  * \param[in] gallery_labels the class of each gallery shape
+  * \param[out] scores the measures
+  * \param[out] error one line saying what is wrong with the input, set when false is returned
+  * \return false when the matrix does not match the labels, holds a non-finite value, or no
+  *         query's class is in the gallery
+  */
+bool
+evaluateQueries (const Eigen::MatrixXd &dissimilarity, const std::vector<std::string> &query_labels,
+                 const std::vector<std::string> &gallery_labels, RetrievalScores &scores, std::string &error);
 } // namespace isomatch
 } // namespace pcl

@@ -88,6 +88,15 @@ public:
   virtual bool
   dissimilarityMatrix (const std::vector<ShapeDescriptor> &descriptors, int threads, Eigen::MatrixXd &dissimilarity,
                        std::string &error) const = 0;
+
+  /** \brief The dissimilarity of every query's descriptor to every gallery descriptor, queries ×
+    * gallery, on \a threads threads (0 = all cores), the same for any thread count; entry (q, g)
+    * compares the two as dissimilarityMatrix compares a pair (up to the rounding of a sum when
+    * the comparison runs the other way round).
+    */
+  virtual bool
+  queryDissimilarityMatrix (const std::vector<ShapeDescriptor> &queries, const std::vector<ShapeDescriptor> &gallery,
+                            int threads, Eigen::MatrixXd &dissimilarity, std::string &error) const = 0;
 };
 
 /** \brief The names -methods accepts: the paper's Table 1 in its order, PCL's ESF, then our method

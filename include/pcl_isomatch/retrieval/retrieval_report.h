@@ -41,6 +41,13 @@ bool
 saveDissimilarityImage (const std::string &path, const Eigen::MatrixXd &dissimilarity,
                         const std::vector<std::string> &labels, int cell, std::string &error);
 
+/** \brief The same picture of a queries × gallery matrix: one row of cells per query, one column
+  * per gallery shape, red lines where the query's or the gallery's class changes. */
+bool
+saveDissimilarityImage (const std::string &path, const Eigen::MatrixXd &dissimilarity,
+                        const std::vector<std::string> &row_labels, const std::vector<std::string> &column_labels,
+                        int cell, std::string &error);
+
 /** \brief The precision–recall curves of every method in one SVG plot, like Figure 8. */
 bool
 savePrecisionRecallSVG (const std::string &path, const std::vector<MethodScores> &methods, std::string &error);

@@ -5,11 +5,15 @@
 
 #include <pcl_isomatch/surfel_sampling.h>
 
+#include <pcl/common/common.h>
 #include <pcl/common/io.h>
 #include <pcl/console/parse.h>
 #include <pcl/console/print.h>
 #include <pcl/console/time.h>
+#include <pcl/conversions.h>
 
+#include <cmath>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -34,9 +38,33 @@ printHelp (const char *program)
   print_value ("%u", default_seed);
   print_info (")\n");
   print_info ("    -xyz       = write the positions only (x y z), without normals, as a scanner gives them\n");
+  print_info ("    -noise X   = with -xyz, move every coordinate by Gaussian noise of σ = X × the mesh's\n");
+  print_info ("                 bounding-box diagonal, seeded by -seed (default: 0, exact positions)\n");
   print_info ("    -h         = this help\n");
 }
 
+/** The length of the diagonal of the box around the mesh's vertices. */
+double
+boundingBoxDiagonal (const pcl::PolygonMesh &mesh)
+{
+  pcl::PointCloud<pcl::PointXYZ> vertices;
+  pcl::fromPCLPointCloud2 (mesh.cloud, vertices);
+  pcl::PointXYZ lowest, highest;
+  pcl::getMinMax3D (vertices, lowest, highest);
+  return (highest.getVector3fMap () - lowest.getVector3fMap ()).cast<double> ().norm ();
+}
+
+/** Gaussian noise of σ on every coordinate, from its own generator so that the samples drawn do
+  * not depend on it. */
+void
+addPositionNoise (pcl::PointCloud<pcl::PointXYZ> &cloud, double sigma, unsigned seed)
+{
+  std::mt19937_64 generator (seed);
+  std::normal_distribution<double> noise (0.0, sigma);
+  for (auto &point : cloud)
+    for (int axis = 0; axis < 3; ++axis)
+      point.data[axis] = static_cast<float> (point.data[axis] + noise (generator));
+}
 } // namespace
 
 int
@@ -57,13 +85,27 @@ main (int argc, char **argv)
   const bool positions_only = find_switch (argc, argv, "-xyz");
   std::size_t samples = default_samples;
   unsigned seed = default_seed;
+  double noise = 0.0;
   std::vector<std::string> files;
   std::string error;
-  if (!pcl::isomatch::positionalArguments (argc, argv, {"-samples", "-seed"}, files, error, {"-xyz"}) ||
+  if (!pcl::isomatch::positionalArguments (argc, argv, {"-samples", "-seed", "-noise"}, files, error, {"-xyz"}) ||
       !pcl::isomatch::parseOption (argc, argv, "-samples", samples, error) ||
-      !pcl::isomatch::parseOption (argc, argv, "-seed", seed, error))
+      !pcl::isomatch::parseOption (argc, argv, "-seed", seed, error) ||
+      !pcl::isomatch::parseOption (argc, argv, "-noise", noise, error))
   {
     print_error ("%s\n", error.c_str ());
+    return 1;
+  }
+  if (!(noise >= 0.0 && noise < 1.0))
+  {
+    print_error ("option -noise must be in [0, 1), a fraction of the bounding-box diagonal; see %s -h\n", argv[0]);
+    return 1;
+  }
+  if (noise > 0.0 && !positions_only)
+  {
+    print_error ("option -noise moves positions only and needs -xyz (noisy points keep no exact normals); "
+                 "see %s -h\n",
+                 argv[0]);
     return 1;
   }
   if (samples == 0)
@@ -113,6 +155,8 @@ main (int argc, char **argv)
   pcl::PointCloud<pcl::PointXYZ> positions;
   if (positions_only)
     pcl::copyPointCloud (cloud, positions);
+  if (noise > 0.0)
+    addPositionNoise (positions, noise * boundingBoxDiagonal (*mesh), seed);
   return (positions_only ? pcl::isomatch::saveCloudLogged (output, positions)
                          : pcl::isomatch::saveCloudLogged (output, cloud))
              ? 0

@@ -11,6 +11,7 @@ check () { # check NAME CONDITION...
   local name=$1; shift
   if "$@"; then passed=$((passed + 1)); else echo "FAILED: $name"; failures=$((failures + 1)); fi
 }
+files_differ () { ! cmp -s "$1" "$2"; }
 # A bad invocation: exit code 1, exactly one line on stderr, no output file.
 check_refused () { # check_refused NAME OUTPUT_FILE COMMAND...
   local name=$1 output=$2; shift 2
@@ -62,6 +63,11 @@ check "GDM signature matches its mesh with -method gdm" grep -q "^dissimilarity:
 check "retrieval's default method is spectral" grep -q "^spectral," "$scratch/retrieval_default/metrics.csv"
 "$apps/pcl_isomatch_sample" "$shape" "$scratch/tube0_cloud.pcd" -samples 2000 > /dev/null 2>&1
 check "sample writes 2000 points" grep -aq "^POINTS 2000" "$scratch/tube0_cloud.pcd"
+"$apps/pcl_isomatch_sample" "$shape" "$scratch/tube0_exact.pcd" -samples 2000 -xyz > /dev/null 2>&1
+"$apps/pcl_isomatch_sample" "$shape" "$scratch/tube0_noisy.pcd" -samples 2000 -xyz -noise 0.003 > /dev/null 2>&1
+"$apps/pcl_isomatch_sample" "$shape" "$scratch/tube0_noisy2.pcd" -samples 2000 -xyz -noise 0.003 > /dev/null 2>&1
+check "sample -noise moves the points" files_differ "$scratch/tube0_exact.pcd" "$scratch/tube0_noisy.pcd"
+check "sample -noise is seeded" cmp -s "$scratch/tube0_noisy.pcd" "$scratch/tube0_noisy2.pcd"
 "$apps/pcl_isomatch_scan" "$shape" "$scratch/tube0_scan.pcd" -seed 3 -views 2 > /dev/null 2>&1
 check "scan writes an x y z cloud" grep -aq "^FIELDS x y z$" "$scratch/tube0_scan.pcd"
 "$apps/pcl_isomatch_signature" "$scratch/tube0_scan.pcd" "$scratch/tube0_scan_signature.pcd" -n 32 > /dev/null 2>&1
@@ -89,6 +95,8 @@ check_refused "retrieval of a missing folder" "$scratch/r2" "$apps/pcl_isomatch_
 check_refused "retrieval with a missing query folder" "$scratch/r7" "$apps/pcl_isomatch_retrieval" "$scratch/collection" "$scratch/r7" -queries "$scratch/none"
 check_refused "retrieval with an unknown method" "$scratch/r3" "$apps/pcl_isomatch_retrieval" "$scratch/collection" "$scratch/r3" -methods blossom
 check_refused "sample of a missing file" "$scratch/c.pcd" "$apps/pcl_isomatch_sample" "$scratch/none.off" "$scratch/c.pcd"
+check_refused "sample -noise without -xyz" "$scratch/c.pcd" "$apps/pcl_isomatch_sample" "$shape" "$scratch/c.pcd" -noise 0.01
+check_refused "sample of negative noise" "$scratch/c.pcd" "$apps/pcl_isomatch_sample" "$shape" "$scratch/c.pcd" -xyz -noise -1
 check_refused "scan of a missing file" "$scratch/c.pcd" "$apps/pcl_isomatch_scan" "$scratch/none.off" "$scratch/c.pcd"
 check_refused "scan of 0 views" "$scratch/c.pcd" "$apps/pcl_isomatch_scan" "$shape" "$scratch/c.pcd" -views 0
 check_refused "scan of a malformed resolution" "$scratch/c.pcd" "$apps/pcl_isomatch_scan" "$shape" "$scratch/c.pcd" -resolution 640

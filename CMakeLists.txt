@@ -35,6 +35,7 @@ add_library(pcl_isomatch
   src/atomic_file.cpp
   src/batched_shortest_paths.cpp
   src/chi_square_distance.cpp
+  src/cloud_smoothing.cpp
   src/chi_square_kernels.cpp
   src/depth_scan_simulation.cpp
   src/esig_estimation.cpp

@@ -1,3 +1,4 @@
+#include <pcl_isomatch/cloud_smoothing.h>
 #include <pcl_isomatch/file_extension.h>
 #include <pcl_isomatch/mesh_io.h>
 #include <pcl_isomatch/signature_pipeline.h>
@@ -150,6 +151,27 @@ sampleMesh (const std::string &path, const SurfaceLoadingOptions &options, pcl::
   return true;
 }
 
+/** PCA normals of normal_k neighbours, oriented towards the origin as PCL does. */
+void
+estimateNormals (const SurfaceLoadingOptions &options, const pcl::PointCloud<pcl::PointNormal>::Ptr &points)
+{
+  pcl::NormalEstimationOMP<pcl::PointNormal, pcl::Normal> estimation;
+  estimation.setNumberOfThreads (static_cast<unsigned> (options.threads));
+  estimation.setInputCloud (points);
+  estimation.setKSearch (options.normal_k);
+  pcl::PointCloud<pcl::Normal> normals;
+  {
+    const detail::QuietConsole quiet;
+    estimation.compute (normals);
+  }
+  if (normals.size () == points->size ())
+    for (std::size_t i = 0; i < normals.size (); ++i)
+    {
+      (*points)[i].getNormalVector3fMap () = normals[i].getNormalVector3fMap ();
+      (*points)[i].curvature = normals[i].curvature;
+    }
+}
+
 bool
 readCloud (const std::string &path, const SurfaceLoadingOptions &options, pcl::PointCloud<pcl::PointNormal> &cloud,
            std::string &error, SurfaceLoadingReport &report)
@@ -194,21 +216,20 @@ readCloud (const std::string &path, const SurfaceLoadingOptions &options, pcl::P
   if (!has_normals && !points->empty ())
   {
     start = Clock::now ();
-    pcl::NormalEstimationOMP<pcl::PointNormal, pcl::Normal> estimation;
-    estimation.setNumberOfThreads (static_cast<unsigned> (options.threads));
-    estimation.setInputCloud (points);
-    estimation.setKSearch (options.normal_k);
-    pcl::PointCloud<pcl::Normal> normals;
+    if (options.smoothing > 0.0)
     {
-      const detail::QuietConsole quiet;
-      estimation.compute (normals);
-    }
-    if (normals.size () == points->size ())
-      for (std::size_t i = 0; i < normals.size (); ++i)
+      pcl::PointCloud<pcl::PointNormal>::Ptr smoothed (new pcl::PointCloud<pcl::PointNormal>);
+      if (smoothCloud (*points, options.normal_k, options.smoothing, options.threads, *smoothed) > 0.0)
       {
-        (*points)[i].getNormalVector3fMap () = normals[i].getNormalVector3fMap ();
-        (*points)[i].curvature = normals[i].curvature;
+        if (smoothed->size () < points->size ())
+          PCL_WARN ("[pcl::isomatch::loadSurface] Smoothing removed %zu of %zu points of '%s' with fewer than 3 "
+                    "neighbours within its radius.\n",
+                    points->size () - smoothed->size (), total, path.c_str ());
+        points = smoothed;
       }
+    }
+    else
+      estimateNormals (options, points);
     report.normals_seconds = secondsSince (start);
   }
   // PCA leaves NaN where the neighbourhood is degenerate (fewer than 3 points, all collinear) and
@@ -258,6 +279,11 @@ loadSurface (const std::string &path, const SurfaceLoadingOptions &options, pcl:
   if (options.threads < 0)
   {
     error = surfaceError (path, "the thread count is negative; give 0 (automatic) or more");
+    return false;
+  }
+  if (!(options.smoothing >= 0.0) || !std::isfinite (options.smoothing))
+  {
+    error = surfaceError (path, "the smoothing radius factor is negative or not finite; give 0 (none) or more");
     return false;
   }
   if (!detail::checkInputFile (path, "surface", error))

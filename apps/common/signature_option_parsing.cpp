@@ -76,6 +76,10 @@ printSignatureOptionsHelp ()
   print_info ("    -normal_k X   = neighbours for normals of a cloud without them (default: ");
   print_value ("%d", defaults.surface.normal_k);
   print_info (")\n");
+  print_info ("    -smoothing X  = smooth a cloud without normals (a noisy scan) by moving least squares within X\n");
+  print_info ("                    times the distance to the normal_k-th neighbour; 0 = none (default: ");
+  print_value ("%g", defaults.surface.smoothing);
+  print_info (")\n");
   print_info ("  signature:\n");
   for (const SignatureParameterField &field : signatureParameterFields ())
     if (!field.gdm_only)
@@ -105,12 +109,15 @@ parseSignatureOptions (int argc, char **argv, SignatureOptions &options, std::st
   std::string method = methodName (options.method);
   if (!parseOption (argc, argv, "-samples", surface.samples, error) ||
       !parseOption (argc, argv, "-normal_k", surface.normal_k, error) ||
+      !parseOption (argc, argv, "-smoothing", surface.smoothing, error) ||
       (method_option == MethodOption::ACCEPTED && !parseOption (argc, argv, "-method", method, error)))
     return false;
   if (surface.samples < 1)
     return refuse ("-samples", "a positive number of surfels");
   if (surface.normal_k < 3)
     return refuse ("-normal_k", "at least 3");
+  if (!(surface.smoothing >= 0.0 && surface.smoothing <= 100.0))
+    return refuse ("-smoothing", "between 0 (none) and 100");
   if (method != "spectral" && method != "spectral_size" && method != "gdm" && method != "paper")
     return refuse ("-method", "spectral, spectral_size, gdm or paper");
   const bool spectral = method_option == MethodOption::ACCEPTED && method != "gdm" && method != "paper";
@@ -169,18 +176,32 @@ parseSignatureOptions (int argc, char **argv, SignatureOptions &options, std::st
 std::vector<std::string>
 signatureOptionNames ()
 {
-  std::vector<std::string> names = {"-samples", "-normal_k"};
+  std::vector<std::string> names = {"-samples", "-normal_k", "-smoothing"};
   for (const SignatureParameterField &field : signatureParameterFields ())
     names.push_back ("-" + std::string (field.name));
   return names;
 }
+
+namespace
+{
+/** " smoothing=X" for a smoothed cloud, nothing otherwise, so lines without it keep their text. */
+std::string
+describeSmoothing (const SurfaceLoadingOptions &surface)
+{
+  if (surface.smoothing <= 0.0)
+    return "";
+  std::ostringstream text;
+  text << " smoothing=" << surface.smoothing;
+  return text.str ();
+}
+} // namespace
 
 std::string
 describeSignatureMethod (const SignatureOptions &options)
 {
   std::ostringstream line;
   line << "method=" << methodName (options.method) << " samples=" << options.surface.samples
-       << " normal_k=" << options.surface.normal_k << " ";
+       << " normal_k=" << options.surface.normal_k << describeSmoothing (options.surface) << " ";
   if (options.method == SignatureMethod::GDM)
     line << describeSignatureParameters (options.signature);
   else
@@ -192,8 +213,8 @@ std::string
 describeSignatureOptions (const SignatureOptions &options)
 {
   std::ostringstream line;
-  line << "samples=" << options.surface.samples << " normal_k=" << options.surface.normal_k << " "
-       << describeSignatureParameters (options.signature);
+  line << "samples=" << options.surface.samples << " normal_k=" << options.surface.normal_k
+       << describeSmoothing (options.surface) << " " << describeSignatureParameters (options.signature);
   return line.str ();
 }
 } // namespace isomatch

@@ -20,6 +20,11 @@ struct SurfaceLoadingOptions
   unsigned seed = 0;
   /** \brief Neighbours used to estimate the normals of a cloud that has none (at least 3). */
   int normal_k = 16;
+  /** \brief Smoothing of a cloud that has no normals, as sensors give them (smoothCloud): the
+    * moving-least-squares radius in distances to the normal_k-th neighbour; 0 (the default)
+    * estimates normals from the points as they are. Noisy scans want it (docs/SCANS.md); on
+    * clean samples it rounds off detail. */
+  double smoothing = 0.0;
   /** \brief Threads of the normal estimation; 0 lets OpenMP choose. */
   int threads = 0;
 };
@@ -46,7 +51,8 @@ struct SurfaceLoadingReport
   * a cloud. A cloud with normal_x, normal_y, normal_z fields (PLY nx, ny, nz) keeps its normals,
   * scaled to unit length, and its curvature field if it has one; a cloud without normals gets
   * them from pcl::NormalEstimationOMP with options.normal_k neighbours, oriented towards the
-  * origin as PCL does. Points with NaN or infinite coordinates, and points whose normal is zero or
+  * origin as PCL does, or, with options.smoothing, its points are smoothed and take the fitted
+  * surface's normals (smoothCloud). Points with NaN or infinite coordinates, and points whose normal is zero or
   * not finite, are removed with a PCL_WARN saying how many. A surface whose points all coincide,
   * or whose bounding box diagonal is outside 1e-15 … 1e15 units (where squared float distances
   * underflow or overflow), is refused: the signature would describe coincident points.

@@ -34,8 +34,10 @@ descriptorCachePath (const std::string &cache_folder, const RetrievalMethod &met
   const auto modified = fs::last_write_time (entry.path, ec).time_since_epoch ().count ();
   const std::string identity = method.describeParameters () + "|samples=" + std::to_string (surface.samples) +
                                " seed=" + std::to_string (surface.seed) +
-                               " normal_k=" + std::to_string (surface.normal_k) + "|" + std::to_string (size) + ":" +
-                               std::to_string (modified);
+                               " normal_k=" + std::to_string (surface.normal_k) +
+                               // Absent when 0, so that unsmoothed descriptors keep their keys.
+                               (surface.smoothing > 0.0 ? " smoothing=" + std::to_string (surface.smoothing) : "") +
+                               "|" + std::to_string (size) + ":" + std::to_string (modified);
   char key[17];
   std::snprintf (key, sizeof (key), "%016llx", static_cast<unsigned long long> (fnv1a (identity)));
   return (fs::path (cache_folder) / method.getName () / (entry.name + "-" + key + ".pcd")).string ();

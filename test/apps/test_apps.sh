@@ -68,6 +68,11 @@ check "sample writes 2000 points" grep -aq "^POINTS 2000" "$scratch/tube0_cloud.
 "$apps/pcl_isomatch_sample" "$shape" "$scratch/tube0_noisy2.pcd" -samples 2000 -xyz -noise 0.003 > /dev/null 2>&1
 check "sample -noise moves the points" files_differ "$scratch/tube0_exact.pcd" "$scratch/tube0_noisy.pcd"
 check "sample -noise is seeded" cmp -s "$scratch/tube0_noisy.pcd" "$scratch/tube0_noisy2.pcd"
+"$apps/pcl_isomatch_signature" "$scratch/tube0_noisy.pcd" "$scratch/noisy_signature.pcd" -n 32 > /dev/null 2>&1
+"$apps/pcl_isomatch_signature" "$scratch/tube0_noisy.pcd" "$scratch/smoothed_signature.pcd" -n 32 -smoothing 2 \
+  > "$scratch/smoothed.txt" 2>&1
+check "signature of a smoothed noisy cloud" test -s "$scratch/smoothed_signature.pcd"
+check "smoothing changes the signature" files_differ "$scratch/noisy_signature.pcd" "$scratch/smoothed_signature.pcd"
 "$apps/pcl_isomatch_scan" "$shape" "$scratch/tube0_scan.pcd" -seed 3 -views 2 > /dev/null 2>&1
 check "scan writes an x y z cloud" grep -aq "^FIELDS x y z$" "$scratch/tube0_scan.pcd"
 "$apps/pcl_isomatch_signature" "$scratch/tube0_scan.pcd" "$scratch/tube0_scan_signature.pcd" -n 32 > /dev/null 2>&1
@@ -95,6 +100,7 @@ check_refused "retrieval of a missing folder" "$scratch/r2" "$apps/pcl_isomatch_
 check_refused "retrieval with a missing query folder" "$scratch/r7" "$apps/pcl_isomatch_retrieval" "$scratch/collection" "$scratch/r7" -queries "$scratch/none"
 check_refused "retrieval with an unknown method" "$scratch/r3" "$apps/pcl_isomatch_retrieval" "$scratch/collection" "$scratch/r3" -methods blossom
 check_refused "sample of a missing file" "$scratch/c.pcd" "$apps/pcl_isomatch_sample" "$scratch/none.off" "$scratch/c.pcd"
+check_refused "negative -smoothing" "$scratch/x.pcd" "$apps/pcl_isomatch_signature" "$scratch/tube0_noisy.pcd" "$scratch/x.pcd" -smoothing -1
 check_refused "sample -noise without -xyz" "$scratch/c.pcd" "$apps/pcl_isomatch_sample" "$shape" "$scratch/c.pcd" -noise 0.01
 check_refused "sample of negative noise" "$scratch/c.pcd" "$apps/pcl_isomatch_sample" "$shape" "$scratch/c.pcd" -xyz -noise -1
 check_refused "scan of a missing file" "$scratch/c.pcd" "$apps/pcl_isomatch_scan" "$scratch/none.off" "$scratch/c.pcd"

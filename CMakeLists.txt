@@ -35,8 +35,8 @@ add_library(pcl_isomatch
   src/atomic_file.cpp
   src/batched_shortest_paths.cpp
   src/chi_square_distance.cpp
-  src/cloud_smoothing.cpp
   src/chi_square_kernels.cpp
+  src/cloud_smoothing.cpp
   src/depth_scan_simulation.cpp
   src/esig_estimation.cpp
   src/file_extension.cpp
@@ -51,7 +51,6 @@ add_library(pcl_isomatch
   src/laplace_beltrami_spectrum.cpp
   src/laplacian_eigenpairs.cpp
   src/linear_assignment.cpp
-  src/unbalanced_assignment.cpp
   src/mesh_io.cpp
   src/mesh_laplacian.cpp
   src/pcd_reading.cpp
@@ -73,6 +72,7 @@ add_library(pcl_isomatch
   src/surfel_sampling.cpp
   src/sweep_kernels.cpp
   src/text_values.cpp
+  src/unbalanced_assignment.cpp
   src/uniform_grid.cpp
   src/value_range.cpp)
 add_library(pcl_isomatch::pcl_isomatch ALIAS pcl_isomatch)

@@ -17,10 +17,12 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <set>
 #include <sstream>
 
 using namespace pcl::console;
@@ -107,6 +109,18 @@ splitList (const std::string &list)
   return items;
 }
 
+// Whether some query's class is in the gallery: checked before anything is described.
+bool
+sharesAClass (const std::vector<pcl::isomatch::CollectionEntry> &gallery,
+              const std::vector<pcl::isomatch::CollectionEntry> &queries)
+{
+  std::set<std::string> classes;
+  for (const auto &entry : gallery)
+    classes.insert (entry.label);
+  return std::any_of (queries.begin (), queries.end (),
+                      [&classes] (const auto &query) { return classes.count (query.label) > 0; });
+}
+
 // A bar that redraws itself on a terminal, and prints every tenth of the way into a log.
 void
 showProgress (std::size_t done, std::size_t total)
@@ -182,6 +196,13 @@ main (int argc, char **argv)
       (!queries_dir.empty () && !pcl::isomatch::listCollection (queries_dir, labels_file, queries, error)))
   {
     print_error ("%s\n", error.c_str ());
+    return 1;
+  }
+  if (!queries.empty () && !sharesAClass (entries, queries))
+  {
+    print_error ("no query of '%s' has its class in '%s', so none has a relevant shape; give queries of the "
+                 "collection's classes or a -labels file\n",
+                 queries_dir.c_str (), collection_dir.c_str ());
     return 1;
   }
   const std::size_t gallery_size = entries.size ();

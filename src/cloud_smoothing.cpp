@@ -1,6 +1,7 @@
 #include <pcl_isomatch/cloud_smoothing.h>
 #include <pcl_isomatch/detail/thread_count.h>
 
+#include <pcl/features/normal_3d.h>
 #include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/search/kdtree.h>
 #include <pcl/surface/mls.h>
@@ -67,9 +68,14 @@ smoothCloud (const pcl::PointCloud<pcl::PointNormal> &points, int neighbours, do
   std::iota (order.begin (), order.end (), 0);
   std::sort (order.begin (), order.end (),
              [&sources] (std::size_t a, std::size_t b) { return sources->indices[a] < sources->indices[b]; });
+  // A fit's normal has no sign of its own: orient it towards the origin, as NormalEstimation does.
   smoothed.reserve (fitted.size ());
   for (const std::size_t i : order)
-    smoothed.push_back (fitted[i]);
+  {
+    pcl::PointNormal point = fitted[i];
+    pcl::flipNormalTowardsViewpoint (point, 0.f, 0.f, 0.f, point.normal_x, point.normal_y, point.normal_z);
+    smoothed.push_back (point);
+  }
   return radius;
 }
 } // namespace isomatch

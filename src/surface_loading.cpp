@@ -216,19 +216,25 @@ readCloud (const std::string &path, const SurfaceLoadingOptions &options, pcl::P
   if (!has_normals && !points->empty ())
   {
     start = Clock::now ();
-    if (options.smoothing > 0.0)
+    pcl::PointCloud<pcl::PointNormal>::Ptr smoothed (new pcl::PointCloud<pcl::PointNormal>);
+    const double radius = options.smoothing > 0.0
+                              ? smoothCloud (*points, options.normal_k, options.smoothing, options.threads, *smoothed)
+                              : 0.0;
+    if (radius > 0.0 && smoothed->empty ())
     {
-      pcl::PointCloud<pcl::PointNormal>::Ptr smoothed (new pcl::PointCloud<pcl::PointNormal>);
-      if (smoothCloud (*points, options.normal_k, options.smoothing, options.threads, *smoothed) > 0.0)
-      {
-        if (smoothed->size () < points->size ())
-          PCL_WARN ("[pcl::isomatch::loadSurface] Smoothing removed %zu of %zu points of '%s' with fewer than 3 "
-                    "neighbours within its radius.\n",
-                    points->size () - smoothed->size (), total, path.c_str ());
-        points = smoothed;
-      }
+      error = surfaceError (path, "smoothing within " + std::to_string (radius) +
+                                      " units leaves no point with 3 neighbours; raise -smoothing");
+      return false;
     }
-    else
+    if (radius > 0.0)
+    {
+      if (smoothed->size () < points->size ())
+        PCL_WARN ("[pcl::isomatch::loadSurface] Smoothing removed %zu of %zu points of '%s' with fewer than 3 "
+                  "neighbours within its radius.\n",
+                  points->size () - smoothed->size (), total, path.c_str ());
+      points = smoothed;
+    }
+    else // no smoothing asked, or too few distinct points to smooth: the points as they are
       estimateNormals (options, points);
     report.normals_seconds = secondsSince (start);
   }
@@ -260,6 +266,17 @@ readCloud (const std::string &path, const SurfaceLoadingOptions &options, pcl::P
   return true;
 }
 } // namespace
+
+bool
+readsAsMesh (const std::string &path)
+{
+  const std::string extension = lowercaseExtension (path);
+  if (extension == ".obj" || extension == ".off")
+    return true;
+  detail::PlyHeader header;
+  std::string ignored;
+  return extension == ".ply" && detail::readPlyHeader (path, "surface", header, ignored) && header.faces > 0;
+}
 
 bool
 loadSurface (const std::string &path, const SurfaceLoadingOptions &options, pcl::PointCloud<pcl::PointNormal> &cloud,

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <functional>
 #include <random>
 
@@ -16,7 +15,8 @@ namespace
 {
 using Cloud = pcl::PointCloud<pcl::PointNormal>;
 
-/** A unit square in z = 0, sampled uniformly, every coordinate moved by Gaussian noise of σ. */
+/** A unit square in the plane z = 1, sampled uniformly, every coordinate moved by Gaussian noise
+  * of σ. */
 Cloud
 noisySquare (std::size_t count, double sigma, unsigned seed)
 {
@@ -29,7 +29,7 @@ noisySquare (std::size_t count, double sigma, unsigned seed)
     pcl::PointNormal p;
     p.x = uniform (rng) + noise (rng);
     p.y = uniform (rng) + noise (rng);
-    p.z = noise (rng);
+    p.z = 1.f + noise (rng);
     cloud.push_back (p);
   }
   return cloud;
@@ -74,21 +74,21 @@ interior (const Cloud &cloud)
 }
 } // namespace
 
-TEST (CloudSmoothing, FlattensANoisyPlaneAndTurnsItsNormalsUp)
+TEST (CloudSmoothing, FlattensANoisyPlaneAndOrientsItsNormalsTowardsTheOrigin)
 {
   const Cloud noisy = noisySquare (20000, 0.003, 1);
   Cloud smoothed;
   ASSERT_GT (smoothCloud (noisy, 16, 2.0, 0, smoothed), 0.0);
   ASSERT_GT (smoothed.size (), noisy.size () * 99 / 100);
-  const auto height = [] (const pcl::PointNormal &p) { return static_cast<double> (p.z); };
+  const auto height = [] (const pcl::PointNormal &p) { return static_cast<double> (p.z) - 1.0; };
   EXPECT_LT (rms (interior (smoothed), height), 0.3 * rms (interior (noisy), height));
-  std::size_t upright = 0;
+  std::size_t towards_origin = 0;
   for (const auto &p : interior (smoothed))
-    upright += std::abs (p.normal_z) > std::cos (5.0 * M_PI / 180.0);
-  EXPECT_GT (upright, interior (smoothed).size () * 99 / 100);
+    towards_origin += -p.normal_z > std::cos (5.0 * M_PI / 180.0);
+  EXPECT_GT (towards_origin, interior (smoothed).size () * 99 / 100);
 }
 
-TEST (CloudSmoothing, KeepsASpheresRadiusAndRemovesItsNoise)
+TEST (CloudSmoothing, KeepsASpheresRadiusAndAreaAndRemovesItsNoise)
 {
   const Cloud noisy = noisySphere (20000, 0.005, 2);
   Cloud smoothed;
@@ -99,6 +99,12 @@ TEST (CloudSmoothing, KeepsASpheresRadiusAndRemovesItsNoise)
   for (const auto &p : smoothed)
     mean += radial (p);
   EXPECT_LT (std::abs (mean / static_cast<double> (smoothed.size ())), 0.002) << "the sphere shrank or grew";
+  // Oriented alike (inwards, to the origin at the centre), so the area estimate sees one surface.
+  std::size_t inwards = 0;
+  for (const auto &p : smoothed)
+    inwards += p.getVector3fMap ().dot (p.getNormalVector3fMap ()) < 0.f;
+  EXPECT_EQ (inwards, smoothed.size ());
+  EXPECT_NEAR (pcl::isomatch::estimateSurfaceArea (smoothed), 4.0 * M_PI, 0.1 * 4.0 * M_PI);
 }
 
 TEST (CloudSmoothing, BringsTheEstimatedAreaOfANoisyPlaneBackToItsOwn)
@@ -118,8 +124,14 @@ TEST (CloudSmoothing, SameBitsInTheInputsOrderForAnyThreadCount)
   Cloud one, two;
   ASSERT_GT (smoothCloud (noisy, 16, 2.0, 1, one), 0.0);
   ASSERT_GT (smoothCloud (noisy, 16, 2.0, 2, two), 0.0);
+  ASSERT_GT (one.size (), 0u);
   ASSERT_EQ (one.size (), two.size ());
-  EXPECT_EQ (std::memcmp (one.data (), two.data (), one.size () * sizeof (pcl::PointNormal)), 0);
+  // Field by field: a PointNormal's padding is not part of its value.
+  for (std::size_t i = 0; i < one.size (); ++i)
+    ASSERT_TRUE (one[i].getVector3fMap () == two[i].getVector3fMap () &&
+                 one[i].getNormalVector3fMap () == two[i].getNormalVector3fMap () &&
+                 one[i].curvature == two[i].curvature)
+        << "point " << i;
   // Each output point lies near the input point of the same position in the order.
   std::size_t near = 0;
   for (std::size_t i = 0; i < std::min (one.size (), noisy.size ()); ++i)

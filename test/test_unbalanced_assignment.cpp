@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <random>
 #include <vector>
@@ -176,9 +177,11 @@ TEST (UnbalancedAssignment, RefusesNegativeOrNaNUnmatchedCostsAndEmptyMatrices)
     EXPECT_EQ (assignment, std::vector<int>{7});
     EXPECT_EQ (total, 42.);
   }
-  std::vector<int> assignment;
-  double total = 0.;
+  std::vector<int> assignment{7};
+  double total = 42.;
   std::string error;
   EXPECT_FALSE (solveUnbalancedAssignment (RowMajorMatrixXf (0, 3), UnmatchedCosts (), assignment, total, error));
   EXPECT_NE (error.find ("empty"), std::string::npos) << error;
+  EXPECT_EQ (assignment, std::vector<int>{7});
+  EXPECT_EQ (total, 42.);
 }

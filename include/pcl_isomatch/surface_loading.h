@@ -69,5 +69,9 @@ struct SurfaceLoadingReport
 bool
 loadSurface (const std::string &path, const SurfaceLoadingOptions &options, pcl::PointCloud<pcl::PointNormal> &cloud,
              std::string &error, SurfaceLoadingReport *report = nullptr);
+/** \brief True when loadSurface reads \a path as a mesh (and samples it): an .obj or .off file,
+  * or a .ply whose header declares faces; false for a cloud or a file that cannot be read. */
+bool
+readsAsMesh (const std::string &path);
 } // namespace isomatch
 } // namespace pcl

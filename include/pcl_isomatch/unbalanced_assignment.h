@@ -44,7 +44,9 @@ struct UnmatchedCosts
   * it is made square with R + C rows and columns, a dummy column of cost \a unmatched.row per
   * row and a dummy row of cost \a unmatched.column per column, and zeros where dummies meet;
   * no large "forbidden" cost is needed. Either square problem is solved by
-  * solveLinearAssignment, so the result is as exact as that solver's.
+  * solveLinearAssignment, so the result is as exact as that solver's: its rounding grows with
+  * the largest cost, unmatched ones included, so "never leave out" is infinity, not a large
+  * number. The working memory is (R + C)² floats in the second case.
   * \param[in] cost an R × C matrix of finite costs, R, C ≥ 1
   * \param[in] unmatched what leaving a row or a column out costs
   * \param[out] row_to_column R entries: the column of row i, or −1 when row i is left unmatched

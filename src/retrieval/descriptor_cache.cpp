@@ -22,6 +22,17 @@ fnv1a (const std::string &text)
   }
   return hash;
 }
+/** Smoothing only changes clouds, and is absent when 0, so that meshes and unsmoothed clouds keep
+  * their keys whatever -smoothing says. */
+std::string
+smoothingKey (const SurfaceLoadingOptions &surface, const CollectionEntry &entry)
+{
+  if (!(surface.smoothing > 0.0) || readsAsMesh (entry.path))
+    return "";
+  char text[48];
+  std::snprintf (text, sizeof (text), " smoothing=%.17g", surface.smoothing);
+  return text;
+}
 } // namespace
 
 std::string
@@ -34,10 +45,8 @@ descriptorCachePath (const std::string &cache_folder, const RetrievalMethod &met
   const auto modified = fs::last_write_time (entry.path, ec).time_since_epoch ().count ();
   const std::string identity = method.describeParameters () + "|samples=" + std::to_string (surface.samples) +
                                " seed=" + std::to_string (surface.seed) +
-                               " normal_k=" + std::to_string (surface.normal_k) +
-                               // Absent when 0, so that unsmoothed descriptors keep their keys.
-                               (surface.smoothing > 0.0 ? " smoothing=" + std::to_string (surface.smoothing) : "") +
-                               "|" + std::to_string (size) + ":" + std::to_string (modified);
+                               " normal_k=" + std::to_string (surface.normal_k) + smoothingKey (surface, entry) + "|" +
+                               std::to_string (size) + ":" + std::to_string (modified);
   char key[17];
   std::snprintf (key, sizeof (key), "%016llx", static_cast<unsigned long long> (fnv1a (identity)));
   return (fs::path (cache_folder) / method.getName () / (entry.name + "-" + key + ".pcd")).string ();

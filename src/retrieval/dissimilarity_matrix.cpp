@@ -23,8 +23,9 @@ sizeMismatch (const std::vector<RowMajorMatrixXf> &signatures, const RowMajorMat
   for (std::size_t i = 0; i < signatures.size (); ++i)
     if (signatures[i].rows () != first.rows () || signatures[i].cols () != first.cols ())
       return "signature " + std::to_string (i) + what + " is " + std::to_string (signatures[i].rows ()) + "×" +
-             std::to_string (signatures[i].cols ()) + " but signature 0 is " + std::to_string (first.rows ()) + "×" +
-             std::to_string (first.cols ()) + "; compute all with the same -n and -bins";
+             std::to_string (signatures[i].cols ()) + " but signature 0" + (what.empty () ? "" : " of the gallery") +
+             " is " + std::to_string (first.rows ()) + "×" + std::to_string (first.cols ()) +
+             "; compute all with the same -n and -bins";
   return "";
 }
 
@@ -185,20 +186,30 @@ computeSpectralDissimilarityMatrix (const std::vector<SpectralSignature> &signat
       }
   return true;
 }
+
 bool
 computeSpectralQueryDissimilarityMatrix (const std::vector<SpectralSignature> &queries,
                                          const std::vector<SpectralSignature> &gallery,
                                          const SpectralMatchingWeights &weights, int threads,
                                          Eigen::MatrixXd &dissimilarity, std::string &error)
 {
+  // Signatures of another layout are refused before any matching, as in the all-pairs matrix.
   std::vector<RowMajorMatrixXf> query_rows, gallery_rows;
+  double terms = 0.0;
   for (const auto &signature : queries)
+  {
+    if (!gallery.empty () && !spectralGlobalTerms (signature, gallery.front (), weights, terms, error))
+      return false;
     query_rows.push_back (signature.rows);
+  }
   for (const auto &signature : gallery)
+  {
+    if (!spectralGlobalTerms (signature, gallery.front (), weights, terms, error))
+      return false;
     gallery_rows.push_back (signature.rows);
+  }
   if (!computeQueryDissimilarityMatrix (query_rows, gallery_rows, threads, dissimilarity, error))
     return false;
-  double terms = 0.0;
   for (Eigen::Index i = 0; i < dissimilarity.rows (); ++i)
     for (Eigen::Index j = 0; j < dissimilarity.cols (); ++j)
     {

@@ -94,12 +94,15 @@ checkInput (const Eigen::MatrixXd &dissimilarity, const std::vector<std::string>
   * \param[in] query_labels the class of each query
   * \param[in] ranked_labels the class of each shape a ranking holds
   * \param[in] rank the ranking of query q, best first
-  * \param[in] members what ClassScores::members reports for query q's class; queries whose
-  * class has no relevant shape among the ranked ones are excluded */
+  * \param[in] members what ClassScores::members reports for each class
+  * \param[in] relevant how many relevant shapes a query of each class has among the ranked ones;
+  * queries of a class with none are excluded
+  * \param[in] no_query what \a error says when every query is excluded */
 bool
 scoreRankings (const std::vector<std::string> &query_labels, const std::vector<std::string> &ranked_labels,
                const std::function<std::vector<int> (int)> &rank, const std::map<std::string, int> &members,
-               const std::map<std::string, int> &relevant, RetrievalScores &scores, std::string &error)
+               const std::map<std::string, int> &relevant, const std::string &no_query, RetrievalScores &scores,
+               std::string &error)
 {
   RetrievalScores result;
   result.precision.assign (recall_levels, 0.0);
@@ -137,8 +140,7 @@ scoreRankings (const std::vector<std::string> &query_labels, const std::vector<s
   }
   if (result.evaluated_queries == 0)
   {
-    error = "no query has a relevant shape (another of its class); check the labels (class = file name without "
-            "trailing digits)";
+    error = no_query;
     return false;
   }
 
@@ -208,7 +210,10 @@ evaluateRetrieval (const Eigen::MatrixXd &dissimilarity, const std::vector<std::
     --count; // the query itself is not ranked
   return scoreRankings (
       labels, labels, [&dissimilarity] (int query) { return rankByDissimilarity (dissimilarity, query); }, class_size,
-      others, scores, error);
+      others,
+      "no class has two or more members, so no query has a relevant shape; check the labels (class = file name "
+      "without trailing digits)",
+      scores, error);
 }
 
 std::vector<int>
@@ -244,7 +249,9 @@ evaluateQueries (const Eigen::MatrixXd &dissimilarity, const std::vector<std::st
   const std::map<std::string, int> gallery_members = countLabels (gallery_labels);
   return scoreRankings (
       query_labels, gallery_labels, [&dissimilarity] (int query) { return rankGallery (dissimilarity, query); },
-      gallery_members, gallery_members, scores, error);
+      gallery_members, gallery_members,
+      "no query's class is in the gallery; check the labels (class = file name without trailing digits)", scores,
+      error);
 }
 } // namespace isomatch
 } // namespace pcl

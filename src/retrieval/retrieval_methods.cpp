@@ -151,7 +151,6 @@ private:
     return area_weight_ * static_cast<double> (a.rows.rows ()) * logSizeDifference (a.global (0), b.global (0));
   }
 
-private:
   std::string name_, title_;
   SignatureParameters parameters_;
   double area_weight_;

@@ -11,7 +11,7 @@ check () { # check NAME CONDITION...
   local name=$1; shift
   if "$@"; then passed=$((passed + 1)); else echo "FAILED: $name"; failures=$((failures + 1)); fi
 }
-files_differ () { ! cmp -s "$1" "$2"; }
+files_differ () { [ -s "$1" ] && [ -s "$2" ] && ! cmp -s "$1" "$2"; }
 # A bad invocation: exit code 1, exactly one line on stderr, no output file.
 check_refused () { # check_refused NAME OUTPUT_FILE COMMAND...
   local name=$1 output=$2; shift 2
@@ -97,6 +97,8 @@ check_refused "unknown option" "$scratch/x.pcd" "$apps/pcl_isomatch_signature" "
 check_refused "match of a text file" "$scratch/none" "$apps/pcl_isomatch_match" "$scratch/match.txt" "$shape"
 check_refused "match of different N" "$scratch/none" "$apps/pcl_isomatch_match" "$scratch/tube0.pcd" "$shape" -samples 3000 -n 16
 check_refused "retrieval of a missing folder" "$scratch/r2" "$apps/pcl_isomatch_retrieval" "$scratch/none" "$scratch/r2"
+mkdir -p "$scratch/foreign_scans" && cp "$scratch/scans/tube0.pcd" "$scratch/foreign_scans/vase0.pcd"
+check_refused "retrieval of queries of no class of the collection" "$scratch/r8" "$apps/pcl_isomatch_retrieval" "$scratch/collection" "$scratch/r8" -queries "$scratch/foreign_scans"
 check_refused "retrieval with a missing query folder" "$scratch/r7" "$apps/pcl_isomatch_retrieval" "$scratch/collection" "$scratch/r7" -queries "$scratch/none"
 check_refused "retrieval with an unknown method" "$scratch/r3" "$apps/pcl_isomatch_retrieval" "$scratch/collection" "$scratch/r3" -methods blossom
 check_refused "sample of a missing file" "$scratch/c.pcd" "$apps/pcl_isomatch_sample" "$scratch/none.off" "$scratch/c.pcd"

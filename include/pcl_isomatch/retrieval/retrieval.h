@@ -70,7 +70,9 @@ struct ClassScores
   *
   * All values are fractions in [0, 1], averaged with equal weight over the evaluated queries.
   * Queries whose class has a single member have no relevant shape: they are excluded from every
-  * average and from per_class, and counted in excluded_queries.
+  * average and from per_class, and counted in excluded_queries. (With evaluateQueries a class
+  * is evaluated when the gallery holds one member of it or more, and a query is excluded when
+  * its class is absent from the gallery.)
   */
 struct RetrievalScores
 {
@@ -81,9 +83,9 @@ struct RetrievalScores
   double p100 = 0.0;
   std::vector<double> recall;                   ///< the recall levels 0.1, 0.2, …, 1.0
   std::vector<double> precision;                ///< mean interpolated precision at each recall level
-  std::map<std::string, ClassScores> per_class; ///< classes with two or more members
+  std::map<std::string, ClassScores> per_class; ///< classes of the evaluated queries
   int evaluated_queries = 0;
-  int excluded_queries = 0; ///< queries of single-member classes
+  int excluded_queries = 0; ///< queries without a relevant shape (see above)
 };
 
 /** \brief Evaluate an all-against-all dissimilarity matrix against class labels.
